@@ -1,0 +1,15 @@
+// Subcommands of the tiplab program. Each registers its options on the CLI11 app and returns
+// the process exit code: 0 success, 2 invalid input, 1 any other failure.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace tiplab::cli {
+
+using Action = std::function<int()>;
+
+Action AddCheckCommand(CLI::App& app);
+
+}  // namespace tiplab::cli

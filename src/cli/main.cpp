@@ -1,0 +1,31 @@
+// tiplab: the excavator tip-over lab's command-line program. Thin: parses arguments and calls
+// the library.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tiplab - excavator tip-over estimator validation on a Simbody ground truth"};
+  app.require_subcommand(1);
+  std::vector<tiplab::cli::Action> actions;
+  actions.push_back(tiplab::cli::AddCheckCommand(app));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& act : actions) {
+      const int rc = act();
+      if (rc >= 0) return rc;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

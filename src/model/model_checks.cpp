@@ -1,0 +1,148 @@
+#include "model/model_checks.h"
+
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "kinematics/excavator_kinematics.h"
+
+namespace tiplab {
+namespace {
+
+[[noreturn]] void Fail(const ExcavatorModel& m, const std::string& key, const std::string& what) {
+  throw InputError(m.locationOf(key), key, what);
+}
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+void CheckInertia(const ExcavatorModel& m, const std::string& body, const Inertial& b) {
+  const std::string key =
+      m.locations.count(body + ".inertia") ? body + ".inertia" : body + ".inertia_box";
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(b.inertia_com);
+  const Eigen::Vector3d p = eig.eigenvalues();  // ascending
+  if (!(p[0] > 0)) {
+    Fail(m, key, "inertia is not positive definite (principal moments " + Num(p[0]) + ", " +
+                     Num(p[1]) + ", " + Num(p[2]) + " kg m^2)");
+  }
+  // Triangle inequality of a rigid body: the largest principal moment cannot exceed the sum of
+  // the other two. Allow 1e-9 relative for rounding in the file's numbers.
+  if (p[2] > (p[0] + p[1]) * (1.0 + 1e-9)) {
+    Fail(m, key, "principal moments " + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2]) +
+                     " kg m^2 violate the triangle inequality (no rigid body has them)");
+  }
+}
+
+void CheckPins(const ExcavatorModel& m) {
+  const MechanismPins& p = m.pins;
+  const std::vector<std::pair<const char*, PlanePoint>> pins = {
+      {"boom_foot", p.boom_foot},
+      {"boom_cylinder_base", p.boom_cylinder_base},
+      {"boom_cylinder_rod", p.boom_cylinder_rod},
+      {"arm_cylinder_base", p.arm_cylinder_base},
+      {"arm_pivot", p.arm_pivot},
+      {"arm_cylinder_rod", p.arm_cylinder_rod},
+      {"bucket_cylinder_base", p.bucket_cylinder_base},
+      {"rocker_pivot", p.rocker_pivot},
+      {"bucket_pivot", p.bucket_pivot},
+      {"rocker_link", p.rocker_link},
+      {"link_bucket", p.link_bucket},
+      {"bucket_tip", p.bucket_tip}};
+  // Pins closer than 1 micrometre are one pin: a zero-length link or lever.
+  constexpr double kCoincident = 1e-6;
+  for (std::size_t i = 0; i < pins.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if ((pins[i].second - pins[j].second).norm() < kCoincident) {
+        Fail(m, std::string("mechanism.pins.") + pins[i].first,
+             std::string("coincides with pin ") + pins[j].first);
+      }
+    }
+  }
+}
+
+void CheckCylinder(const ExcavatorModel& m, const ExcavatorKinematics& kin, CylinderId id) {
+  const std::string base = std::string("cylinders.") + CylinderName(id);
+  const CylinderParams& c = m.cylinder(id);
+  if (!(c.rod_diameter < c.bore)) {
+    Fail(m, base + ".rod_diameter", "must be smaller than the bore (" + Num(c.bore) + " m)");
+  }
+  if (!(c.length_min < c.length_max)) {
+    Fail(m, base + ".length_max",
+         "must exceed length_min (" + Num(c.length_min) + " m): the stroke would be empty");
+  }
+  if (!(2.0 * c.cushion_length < c.stroke_range())) {
+    Fail(m, base + ".cushion.length", "two cushions must fit into the stroke of " +
+                                          Num(c.stroke_range()) + " m");
+  }
+  const CylinderJoint& joint = kin.cylinderJoint(id);
+  // The triangle closes for lengths strictly between |rb - rr| and rb + rr.
+  if (!(c.length_min > joint.closureMin())) {
+    Fail(m, base + ".length_min",
+         Num(c.length_min) + " m cannot close the cylinder triangle (law of cosines out of "
+         "range): the pins allow lengths between " + Num(joint.closureMin()) + " and " +
+             Num(joint.closureMax()) + " m");
+  }
+  if (!(c.length_max < joint.closureMax())) {
+    Fail(m, base + ".length_max",
+         Num(c.length_max) + " m cannot close the cylinder triangle (law of cosines out of "
+         "range): the pins allow lengths between " + Num(joint.closureMin()) + " and " +
+             Num(joint.closureMax()) + " m");
+  }
+  const double l_ref = joint.lengthAt(0.0).length;
+  if (l_ref < c.length_min || l_ref > c.length_max) {
+    Fail(m, base + ".length_min",
+         "the reference pose's pin-to-pin length " + Num(l_ref) + " m lies outside [" +
+             Num(c.length_min) + ", " + Num(c.length_max) + "] m");
+  }
+}
+
+// The bucket four-bar must close, off its toggle, for every rocker angle that the bucket
+// cylinder's stroke produces. Sampled densely (the rocker angle is monotone in the length).
+void CheckLinkageOverStroke(const ExcavatorModel& m, const ExcavatorKinematics& kin) {
+  const CylinderParams& c = m.cylinder(CylinderId::kBucket);
+  constexpr int kSamples = 2001;
+  for (int i = 0; i < kSamples; ++i) {
+    const double len = c.length_min + (c.length_max - c.length_min) * i / (kSamples - 1.0);
+    const auto a = kin.cylinderJoint(CylinderId::kBucket).angleAt(len);
+    const auto pose = a.ok() ? kin.linkage().fromRocker(a.value.angle)
+                             : KinResult<LinkagePose>::Fail(a.status, a.reason);
+    if (!pose.ok()) {
+      const bool upper = len > 0.5 * (c.length_min + c.length_max);
+      Fail(m, std::string("cylinders.bucket.") + (upper ? "length_max" : "length_min"),
+           "at a bucket cylinder length of " + Num(len) + " m the " + pose.reason);
+    }
+  }
+}
+
+}  // namespace
+
+void ValidateModel(const ExcavatorModel& m) {
+  CheckInertia(m, "undercarriage.body", m.undercarriage.inertial);
+  CheckInertia(m, "bodies.upper_structure", m.upper_structure);
+  CheckInertia(m, "bodies.boom", m.boom);
+  CheckInertia(m, "bodies.arm", m.arm);
+  CheckInertia(m, "bodies.bucket", m.bucket);
+  CheckInertia(m, "bodies.rocker", m.rocker);
+  CheckInertia(m, "bodies.link", m.link);
+  CheckPins(m);
+  if (!(m.hydraulics.tank_pressure < m.hydraulics.supply_pressure)) {
+    Fail(m, "hydraulics.tank_pressure", "must be below the supply pressure");
+  }
+  if (!(m.hydraulics.relief_pressure > m.hydraulics.supply_pressure)) {
+    Fail(m, "hydraulics.relief_pressure",
+         "must exceed the supply pressure, or the port reliefs would bleed the pump flow");
+  }
+  if (!(m.undercarriage.shoe_width < m.undercarriage.gauge)) {
+    Fail(m, "undercarriage.shoe_width", "must be smaller than the gauge: the tracks would overlap");
+  }
+  const ExcavatorKinematics kin(m);
+  for (int i = 0; i < kNumCylinders; ++i) CheckCylinder(m, kin, static_cast<CylinderId>(i));
+  CheckLinkageOverStroke(m, kin);
+}
+
+}  // namespace tiplab

@@ -1,0 +1,48 @@
+#include "model/model_summary.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "kinematics/excavator_kinematics.h"
+
+namespace tiplab {
+
+std::string SummariseModel(const ExcavatorModel& m) {
+  const ExcavatorKinematics kin(m);
+  std::string out;
+  out += fmt::format("model '{}' ({})\n", m.name, m.source_file);
+  out += fmt::format("  total mass            {:.3f} kg\n", m.totalMass());
+
+  const auto ref = kin.completeLinkage(MechanismState{});
+  const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
+  out += fmt::format("  CoG at reference pose ({:.4f}, {:.4f}, {:.4f}) m in U\n", cog.x(), cog.y(),
+                     cog.z());
+  const Eigen::Vector2d tip = kin.bucketTip(ref.value);
+  out += fmt::format("  bucket tip (reference) x {:.4f} m, z {:.4f} m in S\n", tip.x(), tip.y());
+
+  out += "  joint range over each cylinder's stroke (relative to the reference pose):\n";
+  for (int i = 0; i < kNumCylinders; ++i) {
+    const auto id = static_cast<CylinderId>(i);
+    const CylinderParams& c = m.cylinder(id);
+    CylinderState lo, hi;
+    lo.length = hi.length = kin.cylindersFromJoints(ref.value).value.length;
+    lo.length[i] = c.length_min;
+    hi.length[i] = c.length_max;
+    const auto a = kin.jointsFromCylinders(lo);
+    const auto b = kin.jointsFromCylinders(hi);
+    const double l_ref = kin.cylinderJoint(id).lengthAt(i == 2 ? ref.value.rocker : 0.0).length;
+    out += fmt::format("    {:<6} length {:.4f}..{:.4f} m (reference {:.4f}): {:+8.2f}..{:+8.2f} deg\n",
+                       CylinderName(id), c.length_min, c.length_max, l_ref,
+                       a.value.q[i] * 180.0 / M_PI, b.value.q[i] * 180.0 / M_PI);
+  }
+  const double hx = 0.5 * m.undercarriage.track_length;
+  const double hy = 0.5 * (m.undercarriage.gauge + m.undercarriage.shoe_width);
+  out += fmt::format("  support polygon (U)   x {:+.4f}..{:+.4f} m, y {:+.4f}..{:+.4f} m\n", -hx, hx,
+                     -hy, hy);
+  out += fmt::format("  static margin         {:.4f} m (CoG to nearest edge)\n",
+                     std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())}));
+  return out;
+}
+
+}  // namespace tiplab

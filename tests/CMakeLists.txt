@@ -1,0 +1,21 @@
+# GoogleTest suite, mirroring src/. Every test is registered with CTest one by one
+# (gtest_discover_tests) and labelled "quick" (seconds, run on every change) or "full".
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tiplab_add_test(NAME LABEL SOURCES...)
+function(tiplab_add_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE tiplab GTest::gtest_main GTest::gmock tiplab_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TIPLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tiplab_add_test(common_tests quick
+  common/yaml_reader_test.cpp)
+tiplab_add_test(model_tests quick
+  model/model_loader_test.cpp)
+tiplab_add_test(kinematics_tests quick
+  kinematics/cylinder_joint_test.cpp)
