@@ -20,6 +20,12 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Simbody REQUIRED)
+
+# Simbody as an interface target with SYSTEM includes (its headers warn under C++17).
+add_library(tiplab_simbody INTERFACE)
+target_include_directories(tiplab_simbody SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
+target_link_libraries(tiplab_simbody INTERFACE ${Simbody_LIBRARIES})
 
 add_library(tiplab_warnings INTERFACE)
 target_compile_options(tiplab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

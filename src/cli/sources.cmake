@@ -1,0 +1,4 @@
+target_sources(tiplab_cli PRIVATE
+  cli/main.cpp
+  cli/check_command.cpp
+)

@@ -1,0 +1,4 @@
+target_sources(tiplab PRIVATE
+  common/input_error.cpp
+  common/yaml_reader.cpp
+)
