@@ -122,6 +122,6 @@ hydraulics:
 ground:                    # [assumption] firm, dry soil: 10 mm static sinkage
   stiffness: 9.0e6         # pressure per metre of sinkage [Pa/m]
   exponent: 1.0            # Winkler foundation (linear)
-  damping: 2.0             # Hunt-Crossley [s/m]
+  damping: 20.0            # Hunt-Crossley [s/m]; well damped, as a soil is
   friction: 0.6
   transition_velocity: 0.005

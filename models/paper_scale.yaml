@@ -47,7 +47,8 @@ swing:
 bodies:
   upper_structure:
     mass: 16.94            # [paper] cabin
-    com: [0.0225, 0.0, 0.050]  # [paper] x_c = 22.5 mm, height 110 mm above ground (garbled "x_y")
+    com: [-0.0225, 0.0, 0.050] # [paper] |x_c| = 22.5 mm, height 110 mm above ground (garbled
+                               # "x_y"); [assumption] behind the swing axis (counterweight side)
     inertia_box: [0.25, 0.18, 0.10]  # [assumption]
   boom:
     mass: 7.07             # [paper]
@@ -116,9 +117,9 @@ hydraulics:                # [assumption] reference-data s. 3 values at a scale 
   relief_pressure: 9.0e6
   relief_flow_gain: 1.0e-10  # 1e-4 m^3/s at 10 bar above the setting
 
-ground:                    # [assumption] a stiff mat: about 1 mm static sinkage under 343 N
-  stiffness: 2.1e7
+ground:                    # [assumption] a firm mat: about 0.2 mm static sinkage under 343 N
+  stiffness: 1.0e8
   exponent: 1.0
-  damping: 2.0
+  damping: 20.0            # well damped: a lightly damped mat lets the machine rock for seconds
   friction: 0.6
   transition_velocity: 0.005

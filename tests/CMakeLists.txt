@@ -7,6 +7,7 @@ include(GoogleTest)
 function(tiplab_add_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE tiplab GTest::gtest_main GTest::gmock tiplab_warnings)
+  set_property(TARGET ${name} PROPERTY TIMEOUT 600)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TIPLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -19,3 +20,5 @@ tiplab_add_test(model_tests quick
   model/model_loader_test.cpp)
 tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp)
+tiplab_add_test(dynamics_tests full
+  dynamics/ground_truth_test.cpp)

@@ -1,0 +1,104 @@
+// The ground-truth excavator as a Simbody multibody system, built from a model file and a
+// scenario: the undercarriage U on a free (6-dof) mobilizer resting on the ground only through
+// a grid of compliant contact points; the upper structure S on a swing pin (prescribed angle);
+// boom, arm, bucket, rocker and connecting link on pins in the side plane; the bucket loop
+// closed at the link-bucket pin D1 by two PointInPlane constraints (2 equations, no
+// redundancy); three cylinders as two-point force elements (servo, hydraulic) or as prescribed
+// joint motion (kinematic).
+//
+// Frame W (Simbody's Ground) is the ground plane's frame: z normal to the plane. A slope is
+// modelled by tilting gravity in W, which is the same physics as tilting the plane.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "dynamics/contact_law.h"
+#include "dynamics/hydraulic_cylinder.h"
+#include "dynamics/scenario.h"
+#include "dynamics/simbody.h"
+#include "kinematics/excavator_kinematics.h"
+
+namespace tiplab {
+
+// A contact point of the track grid, fixed on U.
+struct ContactPoint {
+  SimTK::Vec3 p_U;  // on the track bottom (z_U = 0) [m]
+  double area;      // tributary area [m^2]
+  int track;        // 0 right (y < 0), 1 left
+  int row;          // 0 rear ... rows-1 front
+};
+
+// Forces of one cylinder as the dynamics sees them.
+struct CylinderReading {
+  double length = 0, rate = 0;  // pin-to-pin [m, m/s]
+  double force = 0;             // along the cylinder, extension positive [N]
+  double p1 = 0, p2 = 0, spool = 0;  // hydraulic drive only
+};
+
+class ExcavatorSystem {
+ public:
+  ExcavatorSystem(const ExcavatorModel& model, const Scenario& scenario);
+  ExcavatorSystem(const ExcavatorSystem&) = delete;
+  ExcavatorSystem& operator=(const ExcavatorSystem&) = delete;
+  ~ExcavatorSystem();
+
+  const SimTK::MultibodySystem& system() const { return system_; }
+  SimTK::MultibodySystem& updSystem() { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  // Assembled state at t = -settle_time, sitting at the estimated static sinkage.
+  const SimTK::State& initialState() const { return initial_; }
+
+  // Bodies in BodyIndex order (undercarriage, upper, boom, arm, bucket, rocker, link).
+  const SimTK::MobilizedBody& body(BodyIndex i) const { return bodies_[static_cast<int>(i)]; }
+  const ExcavatorModel& model() const { return model_; }  // with the payload merged in the bucket
+  const Scenario& scenario() const { return scenario_; }
+  const ExcavatorKinematics& kinematics() const { return *kin_; }
+  const std::vector<ContactPoint>& contactPoints() const { return points_; }
+  int rowsPerTrack() const { return model_.undercarriage.contact_points_along; }
+  SimTK::Vec3 gravity() const { return gravity_; }  // in W [m/s^2]
+  ContactSwitches contactSwitches() const { return switches_; }
+
+  // Contact force on U at each point, in W [N] (the same law the integrator sees).
+  void calcContactForces(const SimTK::State& s, std::vector<SimTK::Vec3>& f_W,
+                         std::vector<SimTK::Vec3>& p_W) const;
+  // Cylinder readings; requires Stage::Acceleration for the kinematic drive's force.
+  std::array<CylinderReading, 3> readCylinders(const SimTK::State& s) const;
+  // Loop-closure and prescribed-motion errors (max abs) at the position level [m or rad].
+  double constraintError(const SimTK::State& s) const;
+  // Joint coordinates of boom, arm, bucket, rocker (relative to arm) and link (relative to
+  // rocker), and the swing angle.
+  struct Joints {
+    std::array<double, 5> q{}, qd{}, qdd{};
+    double swing = 0, swing_rate = 0, swing_accel = 0;
+  };
+  Joints readJoints(const SimTK::State& s) const;
+
+  class CylinderForceImpl;  // defined in the .cpp
+
+ private:
+  void buildBodies();
+  void buildContact();
+  void buildDrives();
+  void assemble();
+  // Static cylinder forces that hold the initial posture [N] (virtual work on the kinematics).
+  std::array<double, 3> holdingForces() const;
+
+  ExcavatorModel model_;
+  Scenario scenario_;
+  std::unique_ptr<ExcavatorKinematics> kin_;
+  MechanismState initial_joints_;
+  SimTK::Vec3 gravity_;
+  ContactSwitches switches_;
+
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  std::array<SimTK::MobilizedBody, kNumBodies> bodies_;
+  std::vector<ContactPoint> points_;
+  const CylinderForceImpl* cylinders_ = nullptr;  // owned by forces_
+  SimTK::State initial_;
+};
+
+}  // namespace tiplab

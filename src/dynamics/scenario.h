@@ -1,0 +1,62 @@
+// One physical case of the ground-truth simulation: posture, commands, drive mode, ground
+// slope, payload, integrator and output. Read from a scenario YAML map (a file of its own for
+// `tiplab simulate`, or a section of an experiment file).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "common/yaml_reader.h"
+#include "dynamics/stroke_command.h"
+#include "model/excavator_model.h"
+
+namespace tiplab {
+
+enum class DriveMode {
+  kKinematic,  // strokes prescribed (C2 reference); actuator force read back
+  kServo,      // stiff stroke/velocity-tracking force with a finite-bandwidth reference
+  kHydraulic,  // valve-controlled double-acting cylinders with pressure dynamics
+  kPassive,    // no cylinder forces (for conservation tests only)
+};
+const char* DriveModeName(DriveMode m);
+
+enum class IntegratorMethod { kRungeKuttaMerson, kCPodes };
+const char* IntegratorName(IntegratorMethod m);
+
+struct IntegratorSettings {
+  IntegratorMethod method = IntegratorMethod::kRungeKuttaMerson;
+  double accuracy = 1e-6;              // Simbody's relative accuracy
+  double constraint_tolerance = 1e-10; // loop-closure projection tolerance [m-ish]
+  double max_step = 0.0;               // 0: no limit [s]
+};
+
+struct Scenario {
+  std::string name;
+  double duration = 0;     // recorded time [s], from t = 0
+  double settle_time = 0;  // simulated before t = 0 with the commands held, not recorded [s]
+  double output_rate = 0;  // records per second [Hz]
+  DriveMode drive = DriveMode::kHydraulic;
+  IntegratorSettings integrator;
+  std::array<double, 3> initial_stroke{};  // boom, arm, bucket, from length_min [m]
+  double swing_angle = 0;                  // held swing angle [rad]
+  double swing_amplitude = 0;              // swing sinusoid amplitude [rad] (0: locked)
+  double swing_frequency = 0;              // [Hz]
+  std::array<std::shared_ptr<const StrokeCommand>, 3> commands;
+  double slope_pitch = 0;  // ground slope: nose-up rotation of the plane about y [rad]
+  double slope_roll = 0;   // rotation about x [rad]
+  double payload_mass = 0;             // [kg], rigidly in the bucket
+  Eigen::Vector3d payload_com{0, 0, 0};  // in S at the reference pose [m]
+  double gravity = 9.80665;            // [m/s^2]
+  bool friction = true;                // ground friction on
+  bool contact_damping = true;         // ground dissipation on
+  SourceLocation location;             // where the scenario was read
+};
+
+// Reads a scenario map (see docs/ground-truth.md for the keys) and checks it against the model:
+// initial strokes inside the stroke range, and the commanded strokes staying inside it over the
+// whole duration (each failure names the key and the time).
+Scenario ReadScenario(const YamlMap& map, const ExcavatorModel& model);
+Scenario LoadScenarioFile(const std::string& path, const ExcavatorModel& model);
+
+}  // namespace tiplab

@@ -1,0 +1,35 @@
+// Runs a scenario on the Simbody excavator and records the ground truth at the output rate.
+// Reports come from the integrator's interpolation at the output times (stepTo with
+// interpolation allowed), so the output rate does not change the step sequence.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dynamics/excavator_system.h"
+#include "dynamics/truth_record.h"
+
+namespace tiplab {
+
+struct SimulationStats {
+  long steps_taken = 0, steps_attempted = 0, error_test_failures = 0, projections = 0;
+  long realizations = 0;
+  double wall_seconds = 0;
+  double simulated_seconds = 0;  // recorded time reached (from t = 0)
+};
+
+struct SimulationResult {
+  std::vector<TruthRecord> records;
+  SimulationStats stats;
+  bool ok = true;
+  std::string failure;   // reason when !ok ("at t = ... s: ...")
+  double first_front_liftoff = -1;  // first record time with the front row unloaded [s]; -1 never
+  double first_rear_liftoff = -1;
+};
+
+// `on_record` (optional) sees every record as it is made (for streaming output).
+SimulationResult Simulate(const ExcavatorSystem& sys,
+                          const std::function<void(const TruthRecord&)>& on_record = {});
+
+}  // namespace tiplab

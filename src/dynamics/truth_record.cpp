@@ -1,0 +1,146 @@
+#include "dynamics/truth_record.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace tiplab {
+
+using SimTK::Vec3;
+
+namespace {
+
+Eigen::Vector3d ToEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+// The point on the plane z = 0 where the tangential moment of a wrench (force F, moment M about
+// W's origin) vanishes: P = (-M_y / F_z, M_x / F_z).
+Eigen::Vector2d PlanePoint0(const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
+  return Eigen::Vector2d(-m.y() / f.z(), m.x() / f.z());
+}
+
+const char* kBodyNames[kNumBodies] = {"undercarriage", "upper", "boom", "arm",
+                                      "bucket", "rocker", "link"};
+
+}  // namespace
+
+TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
+  TruthRecord r;
+  r.t = s.getTime();
+
+  // Contact wrench about W's origin, with each force at the point where it acts on U.
+  std::vector<Vec3> f, p;
+  sys.calcContactForces(s, f, p);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  const auto& points = sys.contactPoints();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Eigen::Vector3d fi = ToEigen(f[i]), pi = ToEigen(p[i]);
+    force += fi;
+    moment += pi.cross(fi);
+    if (fi.z() > 0) {
+      ++r.points_in_contact;
+      (points[i].track == 0 ? r.normal_right : r.normal_left) += fi.z();
+      const int row = points[i].row;
+      if (r.first_loaded_row < 0 || row < r.first_loaded_row) r.first_loaded_row = row;
+      r.last_loaded_row = std::max(r.last_loaded_row, row);
+    }
+  }
+  r.rear_edge_loaded = r.first_loaded_row == 0;
+  r.front_edge_loaded = r.last_loaded_row == sys.rowsPerTrack() - 1;
+  r.contact_force_W = force;
+  r.cop_W = force.z() > 0 ? PlanePoint0(force, moment) : Eigen::Vector2d(NAN, NAN);
+
+  // Undercarriage pose; the CoP in U's (x, y).
+  const SimTK::MobilizedBody& u = sys.body(BodyIndex::kUndercarriage);
+  const SimTK::Transform& x_wu = u.getBodyTransform(s);
+  r.u_origin_W = ToEigen(x_wu.p());
+  const Vec3 zyx = x_wu.R().convertRotationToBodyFixedXYZ();
+  r.roll = zyx[0], r.pitch = zyx[1], r.yaw = zyx[2];
+  const Vec3 cop_u = ~x_wu * Vec3(r.cop_W.x(), r.cop_W.y(), 0.0);
+  r.cop_U = Eigen::Vector2d(cop_u[0], cop_u[1]);
+
+  // Full dynamics: the wrench the ground must supply is the rate of change of momentum minus
+  // gravity, summed over bodies: F = sum m (a - g), M_O = sum c x m (a - g) + I alpha + w x I w.
+  const Vec3 g = sys.gravity();
+  Eigen::Vector3d dyn_f = Eigen::Vector3d::Zero(), dyn_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mg = Eigen::Vector3d::Zero(), ma = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kNumBodies; ++i) {
+    const SimTK::MobilizedBody& b = sys.body(static_cast<BodyIndex>(i));
+    const SimTK::MassProperties& mp = b.getBodyMassProperties(s);
+    const Vec3 c = b.findMassCenterLocationInGround(s);
+    const Vec3 v = b.findStationVelocityInGround(s, mp.getMassCenter());
+    const Vec3 a = b.findStationAccelerationInGround(s, mp.getMassCenter());
+    const Vec3 w = b.getBodyAngularVelocity(s);
+    const Vec3 al = b.getBodyAngularAcceleration(s);
+    // Central inertia expressed in W.
+    const SimTK::Inertia i_b = mp.calcCentralInertia();
+    const SimTK::Inertia i_w = i_b.reexpress(~b.getBodyRotation(s));
+    const Vec3 h_dot = i_w * al + w % (i_w * w);
+    const Vec3 lin = mp.getMass() * (a - g);
+    dyn_f += ToEigen(lin);
+    dyn_m += ToEigen(c % lin + h_dot);
+    mg += ToEigen(mp.getMass() * g);
+    ma += ToEigen(mp.getMass() * a);
+    r.com_p[i] = ToEigen(c);
+    r.com_v[i] = ToEigen(v);
+    r.com_a[i] = ToEigen(a);
+  }
+  r.zmp_W = PlanePoint0(dyn_f, dyn_m);
+  r.newton_residual = (force + mg - ma).norm();
+
+  r.joints = sys.readJoints(s);
+  r.cylinders = sys.readCylinders(s);
+  r.kinetic_energy = sys.system().calcKineticEnergy(s);
+  r.potential_energy = sys.system().calcPotentialEnergy(s);
+  r.constraint_error = sys.constraintError(s);
+  return r;
+}
+
+std::string TruthCsvHeader() {
+  std::string h =
+      "t,cop_x,cop_y,cop_u_x,cop_u_y,zmp_x,zmp_y,fx,fy,fz,fz_right,fz_left,points_in_contact,"
+      "first_loaded_row,last_loaded_row,rear_edge_loaded,front_edge_loaded,u_x,u_y,u_z,roll,"
+      "pitch,yaw";
+  for (const char* b : kBodyNames) {
+    for (const char* q : {"p", "v", "a"}) {
+      for (const char* ax : {"x", "y", "z"}) h += fmt::format(",{}_{}{}", b, q, ax);
+    }
+  }
+  for (const char* j : {"boom", "arm", "bucket", "rocker", "link"}) {
+    h += fmt::format(",q_{0},qd_{0},qdd_{0}", j);
+  }
+  h += ",swing,swing_rate,swing_accel";
+  for (const char* c : {"boom", "arm", "bucket"}) {
+    h += fmt::format(",len_{0},rate_{0},force_{0},p1_{0},p2_{0},spool_{0}", c);
+  }
+  h += ",kinetic_energy,potential_energy,constraint_error,newton_residual";
+  return h;
+}
+
+std::string TruthCsvRow(const TruthRecord& r) {
+  fmt::memory_buffer out;
+  const auto num = [&out](double v) { fmt::format_to(std::back_inserter(out), ",{:.17g}", v); };
+  fmt::format_to(std::back_inserter(out), "{:.17g}", r.t);
+  num(r.cop_W.x()), num(r.cop_W.y()), num(r.cop_U.x()), num(r.cop_U.y());
+  num(r.zmp_W.x()), num(r.zmp_W.y());
+  num(r.contact_force_W.x()), num(r.contact_force_W.y()), num(r.contact_force_W.z());
+  num(r.normal_right), num(r.normal_left);
+  fmt::format_to(std::back_inserter(out), ",{},{},{},{},{}", r.points_in_contact,
+                 r.first_loaded_row, r.last_loaded_row, int(r.rear_edge_loaded),
+                 int(r.front_edge_loaded));
+  num(r.u_origin_W.x()), num(r.u_origin_W.y()), num(r.u_origin_W.z());
+  num(r.roll), num(r.pitch), num(r.yaw);
+  for (int i = 0; i < kNumBodies; ++i) {
+    for (const Eigen::Vector3d* v : {&r.com_p[i], &r.com_v[i], &r.com_a[i]}) {
+      num(v->x()), num(v->y()), num(v->z());
+    }
+  }
+  for (int j = 0; j < 5; ++j) num(r.joints.q[j]), num(r.joints.qd[j]), num(r.joints.qdd[j]);
+  num(r.joints.swing), num(r.joints.swing_rate), num(r.joints.swing_accel);
+  for (const CylinderReading& c : r.cylinders) {
+    num(c.length), num(c.rate), num(c.force), num(c.p1), num(c.p2), num(c.spool);
+  }
+  num(r.kinetic_energy), num(r.potential_energy), num(r.constraint_error), num(r.newton_residual);
+  return fmt::to_string(out);
+}
+
+}  // namespace tiplab

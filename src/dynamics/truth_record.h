@@ -1,0 +1,44 @@
+// One record of the ground truth at an output time (docs/ground-truth.md is the data
+// dictionary of its CSV form). Frames: W is the ground plane's frame (z normal to the plane);
+// U the undercarriage. "CoP" is the centre of pressure of all contact forces, normal and
+// friction, on the plane z_W = 0; "ZMP" the same point computed from the motion of every body.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "dynamics/excavator_system.h"
+
+namespace tiplab {
+
+struct TruthRecord {
+  double t = 0;
+  Eigen::Vector2d cop_W = Eigen::Vector2d::Zero();   // contact CoP on the plane [m]
+  Eigen::Vector2d cop_U = Eigen::Vector2d::Zero();   // the CoP in U's (x, y) [m]
+  Eigen::Vector2d zmp_W = Eigen::Vector2d::Zero();   // ZMP from the full dynamics [m]
+  Eigen::Vector3d contact_force_W = Eigen::Vector3d::Zero();  // total contact force [N]
+  double normal_right = 0, normal_left = 0;         // normal load per track [N]
+  int points_in_contact = 0;
+  int first_loaded_row = -1, last_loaded_row = -1;  // rows 0 (rear) .. n-1 (front); -1: none
+  bool rear_edge_loaded = false, front_edge_loaded = false;
+  Eigen::Vector3d u_origin_W = Eigen::Vector3d::Zero();  // [m]
+  double pitch = 0, roll = 0, yaw = 0;  // U's attitude in W, body-fixed z-y-x angles [rad]
+  std::array<Eigen::Vector3d, kNumBodies> com_p, com_v, com_a;  // per body, in W
+  ExcavatorSystem::Joints joints;
+  std::array<CylinderReading, 3> cylinders;
+  double kinetic_energy = 0, potential_energy = 0;  // gravity + ground elastic [J]
+  double constraint_error = 0;                      // max |loop-closure error| [m]
+  double newton_residual = 0;  // |sum f_contact + M g - sum m a_com| [N]
+};
+
+// Measures a state realized to Stage::Acceleration.
+TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s);
+
+// CSV header and row (fixed column order; see docs/ground-truth.md).
+std::string TruthCsvHeader();
+std::string TruthCsvRow(const TruthRecord& r);
+
+}  // namespace tiplab
