@@ -21,4 +21,8 @@ tiplab_add_test(model_tests quick
 tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp)
 tiplab_add_test(dynamics_tests full
-  dynamics/ground_truth_test.cpp)
+  dynamics/ground_truth_test.cpp
+  dynamics/simulation_behaviour_test.cpp)
+tiplab_add_test(dynamics_unit_tests quick
+  dynamics/hydraulic_cylinder_test.cpp
+  dynamics/stroke_command_test.cpp)

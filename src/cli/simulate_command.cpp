@@ -70,6 +70,7 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["failure"] = res.failure;
     meta["first_front_liftoff"] = res.first_front_liftoff;
     meta["first_rear_liftoff"] = res.first_rear_liftoff;
+    meta["tipover_time"] = res.tipover_time;
     meta["git_revision"] = TIPLAB_GIT_REVISION;
     std::ofstream(o->out + "/metadata.json") << meta.dump(2) << "\n";
     std::cout << "simulated " << res.stats.simulated_seconds << " s in " << res.stats.wall_seconds

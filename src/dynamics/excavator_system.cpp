@@ -77,17 +77,26 @@ class TrackContactImpl final : public SimTK::Force::Custom::Implementation {
   explicit TrackContactImpl(const ExcavatorSystem& sys) : sys_(sys) {}
   void calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
+    // One lookup of U's pose and velocity; the points follow by rigid-body kinematics (the
+    // per-point Simbody lookups cost more than the contact law itself).
     const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
+    const Transform& x_wu = u.getBodyTransform(s);
+    const SimTK::SpatialVec& v_wu = u.getBodyVelocity(s);
     const GroundParams& g = sys_.model().ground;
     const ContactSwitches sw = sys_.contactSwitches();
+    Vec3 force(0), moment(0);  // about U's origin, in W
     for (const ContactPoint& c : sys_.contactPoints()) {
-      const Vec3 p = u.findStationLocationInGround(s, c.p_U);
+      const Vec3 r = x_wu.R() * c.p_U;
+      const Vec3 p = x_wu.p() + r;
       if (p[2] >= 0) continue;
-      const Vec3 v = u.findStationVelocityInGround(s, c.p_U);
+      const Vec3 v = v_wu[1] + v_wu[0] % r;
       const Eigen::Vector3d f = ContactForce(g, sw, c.area, Eigen::Vector3d(p[0], p[1], p[2]),
                                              Eigen::Vector3d(v[0], v[1], v[2]));
-      u.applyForceToBodyPoint(s, c.p_U, Vec3(f.x(), f.y(), f.z()), body_forces);
+      const Vec3 fv(f.x(), f.y(), f.z());
+      force += fv;
+      moment += r % fv;
     }
+    body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(moment, force);
   }
   SimTK::Real calcPotentialEnergy(const State& s) const override {
     const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
@@ -271,7 +280,15 @@ void ExcavatorSystem::buildBodies() {
   SimTK::Body::Rigid u_body(MassPropertiesAt(model_.undercarriage.inertial, Vec3(0)));
   MobilizedBody::Free u(matter_.Ground(), Transform(), u_body, Transform());
   SimTK::Body::Rigid s_body(MassPropertiesAt(model_.upper_structure, Vec3(0)));
-  MobilizedBody::Pin s(u, Transform(origin_s), s_body, Transform());
+  // A locked swing is a weld at the swing angle: a prescribed pin would add a motion to the
+  // constrained dynamics at every step for nothing.
+  MobilizedBody s;
+  if (swingIsLocked()) {
+    s = MobilizedBody::Weld(u, Transform(Rotation(scenario_.swing_angle, SimTK::ZAxis), origin_s),
+                            s_body, Transform());
+  } else {
+    s = MobilizedBody::Pin(u, Transform(origin_s), s_body, Transform());
+  }
 
   const auto pin = [&](MobilizedBody& parent, const Vec3& parent_origin_S,
                        const PlanePoint& joint, const Inertial& inertial) {
@@ -347,7 +364,8 @@ void ExcavatorSystem::buildDrives() {
   const MechanismPins& p = model_.pins;
   const double y = model_.mechanism_y;
   const auto s3 = [y](const PlanePoint& q) { return Vec3(q.x(), y, q.y()); };
-  // Swing: always prescribed (locked or a sinusoid about the initial angle).
+  // Swing: a sinusoid about the initial angle, prescribed (a locked swing is a weld).
+  if (!swingIsLocked()) {
   const double psi0 = scenario_.swing_angle, amp = scenario_.swing_amplitude;
   const double w = 2.0 * M_PI * scenario_.swing_frequency;
   SimTK::Motion::Custom(bodies_[1], new AngleMotion([psi0, amp, w](double t, double* q,
@@ -357,6 +375,7 @@ void ExcavatorSystem::buildDrives() {
     *qd = t > 0 ? amp * w * std::cos(w * tt) : 0.0;
     *qdd = t > 0 ? -amp * w * w * std::sin(w * tt) : 0.0;
   }));
+  }
 
   const std::array<CylinderPins, 3> pins = {
       CylinderPins{BodyIndex::kUpper, BodyIndex::kBoom, s3(p.boom_cylinder_base),
@@ -417,7 +436,7 @@ void ExcavatorSystem::assemble() {
   const double load = mass * std::abs(gravity_[2]);
   const double sink = std::pow(load / (model_.ground.stiffness * area), 1.0 / model_.ground.exponent);
   bodies_[0].setQToFitTranslation(s, Vec3(0, 0, -sink));
-  bodies_[1].setOneQ(s, 0, scenario_.swing_angle);
+  if (!swingIsLocked()) bodies_[1].setOneQ(s, 0, scenario_.swing_angle);
   bodies_[2].setOneQ(s, 0, initial_joints_.q[0]);
   bodies_[3].setOneQ(s, 0, initial_joints_.q[1]);
   bodies_[4].setOneQ(s, 0, initial_joints_.q[2]);
@@ -433,10 +452,12 @@ void ExcavatorSystem::calcContactForces(const State& s, std::vector<Vec3>& f_W,
                                         std::vector<Vec3>& p_W) const {
   f_W.resize(points_.size());
   p_W.resize(points_.size());
-  const MobilizedBody& u = bodies_[0];
+  const Transform& x_wu = bodies_[0].getBodyTransform(s);
+  const SimTK::SpatialVec& v_wu = bodies_[0].getBodyVelocity(s);
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    const Vec3 p = u.findStationLocationInGround(s, points_[i].p_U);
-    const Vec3 v = u.findStationVelocityInGround(s, points_[i].p_U);
+    const Vec3 r = x_wu.R() * points_[i].p_U;
+    const Vec3 p = x_wu.p() + r;
+    const Vec3 v = v_wu[1] + v_wu[0] % r;
     const Eigen::Vector3d f = ContactForce(model_.ground, switches_, points_[i].area,
                                            Eigen::Vector3d(p[0], p[1], p[2]),
                                            Eigen::Vector3d(v[0], v[1], v[2]));
@@ -458,6 +479,7 @@ std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) co
     const double rate = i == 2 ? j.qd[3] : j.qd[i];
     const LengthDerivatives l = joint.lengthAt(angle);
     CylinderReading& r = out[i];
+    r.stroke_ref = scenario_.initial_stroke[i] + scenario_.commands[i]->at(s.getTime()).stroke;
     r.length = l.length;
     r.rate = l.d1 * rate;
     if (cylinders_ != nullptr) {
@@ -494,9 +516,13 @@ ExcavatorSystem::Joints ExcavatorSystem::readJoints(const State& s) const {
     j.qd[i] = b.getOneU(s, 0);
     j.qdd[i] = acc ? b.getOneUDot(s, 0) : 0.0;
   }
-  j.swing = bodies_[1].getOneQ(s, 0);
-  j.swing_rate = bodies_[1].getOneU(s, 0);
-  j.swing_accel = acc ? bodies_[1].getOneUDot(s, 0) : 0.0;
+  if (swingIsLocked()) {
+    j.swing = scenario_.swing_angle;
+  } else {
+    j.swing = bodies_[1].getOneQ(s, 0);
+    j.swing_rate = bodies_[1].getOneU(s, 0);
+    j.swing_accel = acc ? bodies_[1].getOneUDot(s, 0) : 0.0;
+  }
   return j;
 }
 

@@ -33,6 +33,7 @@ struct ContactPoint {
 // Forces of one cylinder as the dynamics sees them.
 struct CylinderReading {
   double length = 0, rate = 0;  // pin-to-pin [m, m/s]
+  double stroke_ref = 0;        // commanded stroke, from length_min [m]
   double force = 0;             // along the cylinder, extension positive [N]
   double p1 = 0, p2 = 0, spool = 0;  // hydraulic drive only
 };
@@ -59,6 +60,7 @@ class ExcavatorSystem {
   int rowsPerTrack() const { return model_.undercarriage.contact_points_along; }
   SimTK::Vec3 gravity() const { return gravity_; }  // in W [m/s^2]
   ContactSwitches contactSwitches() const { return switches_; }
+  bool swingIsLocked() const { return scenario_.swing_amplitude == 0.0; }
 
   // Contact force on U at each point, in W [N] (the same law the integrator sees).
   void calcContactForces(const SimTK::State& s, std::vector<SimTK::Vec3>& f_W,

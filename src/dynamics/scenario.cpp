@@ -41,6 +41,7 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
       s.integrator.constraint_tolerance = im.getInRange("constraint_tolerance", 1e-14, 1e-3);
     }
     if (im.has("max_step")) s.integrator.max_step = im.getPositive("max_step");
+    if (im.has("min_step")) s.integrator.min_step = im.getPositive("min_step");
     im.finish();
   }
   {
@@ -108,6 +109,12 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
     p.finish();
   }
   if (m.has("gravity")) s.gravity = m.getPositive("gravity");
+  if (m.has("stop_tilt_deg")) {
+    s.stop_tilt = m.getAngleDeg("stop_tilt_deg");
+    if (!(s.stop_tilt > 0 && s.stop_tilt < M_PI / 2)) {
+      m.get("stop_tilt_deg").fail("must lie strictly between 0 and 90 deg");
+    }
+  }
   m.finish();
   return s;
 }

@@ -29,6 +29,7 @@ struct IntegratorSettings {
   double accuracy = 1e-6;              // Simbody's relative accuracy
   double constraint_tolerance = 1e-10; // loop-closure projection tolerance [m-ish]
   double max_step = 0.0;               // 0: no limit [s]
+  double min_step = 0.0;               // 0: Simbody's default; a step below it is a failure [s]
 };
 
 struct Scenario {
@@ -48,6 +49,9 @@ struct Scenario {
   double payload_mass = 0;             // [kg], rigidly in the bucket
   Eigen::Vector3d payload_com{0, 0, 0};  // in S at the reference pose [m]
   double gravity = 9.80665;            // [m/s^2]
+  // The run ends as a tip-over once the undercarriage tilts beyond this (records are kept);
+  // past it the grid under the tracks is no longer the only contact a real machine has.
+  double stop_tilt = 30.0 * M_PI / 180.0;  // [rad]
   bool friction = true;                // ground friction on
   bool contact_damping = true;         // ground dissipation on
   SourceLocation location;             // where the scenario was read

@@ -24,6 +24,7 @@ std::unique_ptr<SimTK::Integrator> MakeIntegrator(const ExcavatorSystem& sys) {
   integ->setAccuracy(is.accuracy);
   integ->setConstraintTolerance(is.constraint_tolerance);
   if (is.max_step > 0) integ->setMaximumStepSize(is.max_step);
+  if (is.min_step > 0) integ->setMinimumStepSize(is.min_step);
   integ->setAllowInterpolation(true);
   integ->setProjectInterpolatedStates(true);
   return integ;
@@ -59,8 +60,13 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
       TruthRecord r = MeasureTruth(sys, s);
       if (out.first_front_liftoff < 0 && !r.front_edge_loaded) out.first_front_liftoff = r.t;
       if (out.first_rear_liftoff < 0 && !r.rear_edge_loaded) out.first_rear_liftoff = r.t;
+      const bool tipped = std::max(std::abs(r.pitch), std::abs(r.roll)) > sc.stop_tilt;
       if (on_record) on_record(r);
       out.records.push_back(std::move(r));
+      if (tipped) {
+        out.tipover_time = t_now;
+        break;
+      }
     }
   } catch (const std::exception& e) {
     out.ok = false;

@@ -26,6 +26,7 @@ struct SimulationResult {
   std::string failure;   // reason when !ok ("at t = ... s: ...")
   double first_front_liftoff = -1;  // first record time with the front row unloaded [s]; -1 never
   double first_rear_liftoff = -1;
+  double tipover_time = -1;  // time the tilt passed the scenario's stop_tilt [s]; -1 never
 };
 
 // `on_record` (optional) sees every record as it is made (for streaming output).

@@ -110,7 +110,7 @@ std::string TruthCsvHeader() {
   }
   h += ",swing,swing_rate,swing_accel";
   for (const char* c : {"boom", "arm", "bucket"}) {
-    h += fmt::format(",len_{0},rate_{0},force_{0},p1_{0},p2_{0},spool_{0}", c);
+    h += fmt::format(",len_{0},rate_{0},stroke_ref_{0},force_{0},p1_{0},p2_{0},spool_{0}", c);
   }
   h += ",kinetic_energy,potential_energy,constraint_error,newton_residual";
   return h;
@@ -137,7 +137,7 @@ std::string TruthCsvRow(const TruthRecord& r) {
   for (int j = 0; j < 5; ++j) num(r.joints.q[j]), num(r.joints.qd[j]), num(r.joints.qdd[j]);
   num(r.joints.swing), num(r.joints.swing_rate), num(r.joints.swing_accel);
   for (const CylinderReading& c : r.cylinders) {
-    num(c.length), num(c.rate), num(c.force), num(c.p1), num(c.p2), num(c.spool);
+    num(c.length), num(c.rate), num(c.stroke_ref), num(c.force), num(c.p1), num(c.p2), num(c.spool);
   }
   num(r.kinetic_energy), num(r.potential_energy), num(r.constraint_error), num(r.newton_residual);
   return fmt::to_string(out);

@@ -1,0 +1,105 @@
+// What the simulation does with the paper's inputs, how its drives track, and how it fails.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dynamics/simulate.h"
+#include "dynamics_test_util.h"
+
+namespace tiplab {
+namespace {
+
+using testing::BundledModel;
+using testing::ParseScenario;
+using testing::ScenarioText;
+
+std::string PaperCommands(double boom, double arm, double bucket) {
+  return "    boom: {type: sinusoid, amplitude: " + testing::Num(boom) +
+         ", frequency: 1.0, phase_deg: 0}\n    arm: {type: sinusoid, amplitude: " +
+         testing::Num(arm) + ", frequency: 1.0, phase_deg: 0}\n    bucket: {type: sinusoid, "
+         "amplitude: " + testing::Num(bucket) + ", frequency: 1.0, phase_deg: 0}\n";
+}
+
+// Tracking of the stroke reference by each force drive on the paper's Table 3 inputs, until
+// the machine tips: servo within 2.5 mm (its stiffness and a 20 Hz reference filter), the
+// hydraulic drive within 0.5 mm (feed-forward plus stroke feedback).
+TEST(SimulationBehaviour, DrivesTrackTheirCommands) {
+  const ExcavatorModel m = BundledModel("paper_scale");
+  for (const auto& [drive, bound] : {std::pair<const char*, double>{"servo", 2.5e-3},
+                                     std::pair<const char*, double>{"hydraulic", 5e-4}}) {
+    const Scenario sc = ParseScenario(
+        ScenarioText(drive, "[0.020, 0.025, 0.020]", 1.5, 0.3, 200, 1e-6,
+                     PaperCommands(0.150, 0.120, 0.025)), m);
+    const ExcavatorSystem sys(m, sc);
+    const SimulationResult res = Simulate(sys);
+    ASSERT_TRUE(res.ok) << res.failure;
+    double worst = 0;
+    for (const TruthRecord& r : res.records) {
+      for (int i = 0; i < 3; ++i) {
+        const double stroke = r.cylinders[i].length - m.cylinders[i].length_min;
+        worst = std::max(worst, std::abs(stroke - r.cylinders[i].stroke_ref));
+      }
+    }
+    EXPECT_LT(worst, bound) << drive;
+    EXPECT_GT(worst, 0.0) << drive;  // a force drive cannot be exact
+  }
+}
+
+// The paper reports Table 3 as stable and Table 4 as tipping. On the documented default
+// assumptions (1 Hz, the only frequencies at which its velocity amplitudes fit the scale
+// cylinders' strokes are >= 0.62 Hz), both tip: the scale machine's front is a fifth of its
+// mass. This test pins down what the model does; docs/ground-truth.md says so.
+TEST(SimulationBehaviour, PaperInputsTipTheScaleMachineInBothTables) {
+  const ExcavatorModel m = BundledModel("paper_scale");
+  double tip[2];
+  const double amp[2][3] = {{0.150, 0.120, 0.025}, {0.160, 0.125, 0.030}};
+  for (int k = 0; k < 2; ++k) {
+    const Scenario sc = ParseScenario(
+        ScenarioText("kinematic", "[0.020, 0.025, 0.020]", 3.0, 1.0, 100, 1e-6,
+                     PaperCommands(amp[k][0], amp[k][1], amp[k][2])), m);
+    const ExcavatorSystem sys(m, sc);
+    const SimulationResult res = Simulate(sys);
+    ASSERT_TRUE(res.ok) << res.failure;
+    tip[k] = res.tipover_time;
+    EXPECT_GT(res.tipover_time, 0.0) << "table " << 3 + k;
+    EXPECT_FALSE(res.records.back().rear_edge_loaded) << "table " << 3 + k;
+  }
+  EXPECT_LT(tip[1], tip[0]);  // the stronger Table 4 inputs tip it earlier
+}
+
+TEST(SimulationBehaviour, StrokeOutsideItsLimitsIsAnInputErrorNamingTheKey) {
+  const ExcavatorModel m = BundledModel("paper_scale");
+  try {
+    ParseScenario(ScenarioText("hydraulic", "[0.020, 0.025, 0.200]", 1.0, 0.0, 100, 1e-6), m);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("posture.strokes: bucket stroke 0.2 m outside its limits"),
+              std::string::npos) << e.what();
+  }
+  try {
+    ParseScenario(ScenarioText("hydraulic", "[0.060, 0.025, 0.020]", 1.0, 0.0, 100, 1e-6,
+                               PaperCommands(0.150, 0.120, 0.025)), m);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("commands.boom: the commanded boom stroke reaches"),
+              std::string::npos) << e.what();
+  }
+}
+
+// An integrator that cannot meet its accuracy above its minimum step fails with the time and
+// the reason, and keeps every record made before.
+TEST(SimulationBehaviour, IntegratorFailureKeepsPartialOutput) {
+  const ExcavatorModel m = BundledModel("paper_scale");
+  std::string text = ScenarioText("hydraulic", "[0.020, 0.025, 0.020]", 1.0, 0.0, 100, 1e-10,
+                                  PaperCommands(0.150, 0.120, 0.025));
+  text.replace(text.find("accuracy: "), 0, "min_step: 0.002, ");
+  const Scenario sc = ParseScenario(text, m);
+  const ExcavatorSystem sys(m, sc);
+  const SimulationResult res = Simulate(sys);
+  EXPECT_FALSE(res.ok);
+  EXPECT_NE(res.failure.find("at t = "), std::string::npos) << res.failure;
+  EXPECT_FALSE(res.records.empty());  // the record at t = 0 at least
+}
+
+}  // namespace
+}  // namespace tiplab
