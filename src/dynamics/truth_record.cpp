@@ -55,6 +55,9 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   r.u_origin_W = ToEigen(x_wu.p());
   const Vec3 zyx = x_wu.R().convertRotationToBodyFixedXYZ();
   r.roll = zyx[0], r.pitch = zyx[1], r.yaw = zyx[2];
+  const Vec3 w_u = ~x_wu.R() * u.getBodyAngularVelocity(s);  // in U
+  const Vec3 rates = SimTK::Rotation::convertAngVelInBodyFrameToBodyXYZDot(zyx, w_u);
+  r.roll_rate = rates[0], r.pitch_rate = rates[1], r.yaw_rate = rates[2];
   const Vec3 cop_u = ~x_wu * Vec3(r.cop_W.x(), r.cop_W.y(), 0.0);
   r.cop_U = Eigen::Vector2d(cop_u[0], cop_u[1]);
 
@@ -99,7 +102,7 @@ std::string TruthCsvHeader() {
   std::string h =
       "t,cop_x,cop_y,cop_u_x,cop_u_y,zmp_x,zmp_y,fx,fy,fz,fz_right,fz_left,points_in_contact,"
       "first_loaded_row,last_loaded_row,rear_edge_loaded,front_edge_loaded,u_x,u_y,u_z,roll,"
-      "pitch,yaw";
+      "pitch,yaw,roll_rate,pitch_rate,yaw_rate";
   for (const char* b : kBodyNames) {
     for (const char* q : {"p", "v", "a"}) {
       for (const char* ax : {"x", "y", "z"}) h += fmt::format(",{}_{}{}", b, q, ax);
@@ -128,7 +131,7 @@ std::string TruthCsvRow(const TruthRecord& r) {
                  r.first_loaded_row, r.last_loaded_row, int(r.rear_edge_loaded),
                  int(r.front_edge_loaded));
   num(r.u_origin_W.x()), num(r.u_origin_W.y()), num(r.u_origin_W.z());
-  num(r.roll), num(r.pitch), num(r.yaw);
+  num(r.roll), num(r.pitch), num(r.yaw), num(r.roll_rate), num(r.pitch_rate), num(r.yaw_rate);
   for (int i = 0; i < kNumBodies; ++i) {
     for (const Eigen::Vector3d* v : {&r.com_p[i], &r.com_v[i], &r.com_a[i]}) {
       num(v->x()), num(v->y()), num(v->z());

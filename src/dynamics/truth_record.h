@@ -25,7 +25,8 @@ struct TruthRecord {
   int first_loaded_row = -1, last_loaded_row = -1;  // rows 0 (rear) .. n-1 (front); -1: none
   bool rear_edge_loaded = false, front_edge_loaded = false;
   Eigen::Vector3d u_origin_W = Eigen::Vector3d::Zero();  // [m]
-  double pitch = 0, roll = 0, yaw = 0;  // U's attitude in W, body-fixed z-y-x angles [rad]
+  double pitch = 0, roll = 0, yaw = 0;  // U's attitude in W, body-fixed x-y-z angles [rad]
+  double roll_rate = 0, pitch_rate = 0, yaw_rate = 0;  // their time derivatives [rad/s]
   std::array<Eigen::Vector3d, kNumBodies> com_p, com_v, com_a;  // per body, in W
   ExcavatorSystem::Joints joints;
   std::array<CylinderReading, 3> cylinders;

@@ -1,0 +1,267 @@
+#include "experiments/runner.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "dynamics/simulate.h"
+#include "estimation/estimator_factory.h"
+#include "estimation/stability_measures.h"
+#include "experiments/case_inputs.h"
+#include "experiments/metrics.h"
+#include "experiments/output_files.h"
+
+namespace tiplab {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+struct TruthEntry {
+  std::mutex mutex;
+  bool done = false;
+  bool ok = false;
+  std::string failure;
+  double tipover_time = -1;
+  std::vector<TruthRecord> records;
+};
+
+// Simulates each physical case once per process, on the first worker that needs it.
+class TruthCache {
+ public:
+  std::shared_ptr<TruthEntry> get(const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& e = entries_[key];
+    if (!e) e = std::make_shared<TruthEntry>();
+    return e;
+  }
+  std::atomic<std::size_t> simulations{0};
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<TruthEntry>> entries_;
+};
+
+void EnsureTruth(TruthEntry& t, const CaseInputs& c, const ExperimentSpec& e,
+                 const std::string& out_dir, TruthCache& cache) {
+  std::lock_guard<std::mutex> lock(t.mutex);
+  if (t.done) return;
+  try {
+    const ExcavatorSystem sys(c.model, c.scenario);
+    SimulationResult res = Simulate(sys);
+    t.ok = res.ok;
+    t.failure = res.failure;
+    t.tipover_time = res.tipover_time;
+    t.records = std::move(res.records);
+  } catch (const std::exception& ex) {
+    t.ok = false;
+    t.failure = ex.what();
+  }
+  ++cache.simulations;
+  if (e.truth_series) {
+    std::string csv = TruthCsvHeader() + "\n";
+    for (const TruthRecord& r : t.records) csv += TruthCsvRow(r) + "\n";
+    WriteFileAtomically(out_dir + "/truth/" + HashText(c.physical_key) + ".csv", csv);
+  }
+  t.done = true;
+}
+
+std::string CaseName(std::size_t index) { return fmt::format("case_{:06d}", index); }
+
+Json MetricsJson(const EstimatorMetrics& m) {
+  const auto axis = [](const AxisMetrics& a) {
+    return Json{{"rmse", a.rmse}, {"max_abs", a.max_abs}, {"p95", a.p95}, {"bias", a.bias},
+                {"lag", a.lag}, {"jitter", a.jitter}};
+  };
+  return Json{{"label", m.label},
+              {"samples", m.samples},
+              {"invalid", m.invalid},
+              {"x", axis(m.x)},
+              {"y", axis(m.y)},
+              {"margin_rmse", m.margin_rmse},
+              {"event", m.event},
+              {"event_time", m.event_time},
+              {"first_warning", m.first_warning},
+              {"lead_time", m.lead_time},
+              {"missed", m.missed},
+              {"false_alarms", m.false_alarms}};
+}
+
+void RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,
+             TruthCache& cache) {
+  const CaseInputs c = ResolveCase(e, CaseOf(e, index));
+  const auto truth = cache.get(c.physical_key);
+  EnsureTruth(*truth, c, e, out_dir, cache);
+  Json j;
+  j["index"] = index;
+  j["scenario"] = c.scenario.name;
+  j["scenario_index"] = c.id.scenario;
+  j["point"] = c.point_label;
+  j["point_index"] = c.id.point;
+  j["seed_index"] = c.id.seed;
+  j["seed"] = std::to_string(c.seed);
+  j["truth"] = HashText(c.physical_key);
+  j["simulation_ok"] = truth->ok;
+  j["simulation_failure"] = truth->failure;
+  j["tipover_time"] = truth->tipover_time;
+  j["truth_records"] = truth->records.size();
+  Json ests = Json::array();
+  if (truth->ok && !truth->records.empty()) {
+    const std::vector<SensorSample> samples =
+        SampleSensors(truth->records, c.scenario.output_rate, c.sensors, c.seed);
+    const std::size_t stride = TruthStride(c.scenario.output_rate, c.sensors);
+    const ExcavatorKinematics kin(c.estimator_model);
+    const SupportRectangle rect = SupportOf(c.model);
+    std::vector<std::vector<Estimate>> all;
+    for (const ResolvedEstimator& re : c.estimators) {
+      auto est = MakeEstimator(re.name, re.params, kin);
+      std::vector<Estimate> out;
+      out.reserve(samples.size());
+      for (const SensorSample& s : samples) out.push_back(est->update(s));
+      ests.push_back(MetricsJson(
+          EvaluateEstimator(re.label, truth->records, stride, out, c.model, c.metrics)));
+      all.push_back(std::move(out));
+    }
+    if (e.time_series) {
+      std::string csv = "t,true_x,true_y,true_margin";
+      for (const ResolvedEstimator& re : c.estimators) {
+        csv += fmt::format(",{0}_x,{0}_y,{0}_margin,{0}_fasm,{0}_warning,{0}_valid", re.label);
+      }
+      csv += "\n";
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const TruthRecord& r = truth->records[k * stride];
+        const bool standing = r.contact_force_W.z() > 0;
+        csv += fmt::format("{:.6f},{:.9g},{:.9g},{:.9g}", r.t, standing ? r.cop_U.x() : NAN,
+                           standing ? r.cop_U.y() : NAN,
+                           standing ? NormalizedMargin(rect, r.cop_U) : NAN);
+        for (const auto& est : all) {
+          const Estimate& x = est[k];
+          csv += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g},{},{}", x.point.x(), x.point.y(),
+                             x.normalized_margin, x.fasm, int(x.warning), int(x.valid));
+        }
+        csv += "\n";
+      }
+      WriteFileAtomically(out_dir + "/series/" + CaseName(index) + ".csv", csv);
+    }
+  }
+  j["estimators"] = ests;
+  WriteFileAtomically(out_dir + "/cases/" + CaseName(index) + ".json", j.dump(1) + "\n");
+}
+
+void PrepareOutputDir(const ExperimentSpec& e, const std::string& out) {
+  fs::create_directories(out + "/cases");
+  fs::create_directories(out + "/series");
+  fs::create_directories(out + "/truth");
+  const std::string id_file = out + "/experiment.json";
+  const std::string hash = ExperimentHash(e);
+  if (fs::exists(id_file)) {
+    std::ifstream in(id_file);
+    Json old;
+    try {
+      in >> old;
+    } catch (const std::exception&) {
+      throw InputError(SourceLocation{id_file, 0, 0}, "", "unreadable; not a tiplab results folder?");
+    }
+    if (old.value("hash", "") != hash) {
+      throw InputError(SourceLocation{id_file, 0, 0}, "",
+                       "this folder holds the results of another experiment ('" +
+                           old.value("name", "?") + "', " + old.value("hash", "?") +
+                           "); choose another --out, or delete the folder to start anew");
+    }
+    return;
+  }
+  WriteProvenance(e, out);
+}
+
+}  // namespace
+
+std::string ExperimentHash(const ExperimentSpec& e) { return HashText(e.canonical); }
+
+RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count) {
+    throw InputError(SourceLocation{}, "--shard",
+                     fmt::format("shard {}/{} out of range: I must lie in 0..N-1", o.shard_index,
+                                 o.shard_count));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  PrepareOutputDir(e, o.out_dir);
+  RunSummary sum;
+  std::vector<std::size_t> todo;
+  for (std::size_t i = static_cast<std::size_t>(o.shard_index); i < e.caseCount();
+       i += static_cast<std::size_t>(o.shard_count)) {
+    ++sum.cases_total;
+    if (fs::exists(o.out_dir + "/cases/" + CaseName(i) + ".json")) {
+      ++sum.cases_skipped;
+      continue;
+    }
+    todo.push_back(i);
+  }
+  // Cases of one physical truth are consecutive (seed is the fastest index), so workers that
+  // take cases in order mostly reuse a truth another worker has simulated.
+  TruthCache cache;
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex err_mutex, print_mutex;
+  std::string first_error;
+  const bool tty = o.progress && isatty(fileno(stderr));
+  const auto report = [&](std::size_t n) {
+    if (!o.progress) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = n > 0 ? el / n * (todo.size() - n) : 0.0;
+    std::lock_guard<std::mutex> lock(print_mutex);
+    if (tty) {
+      const int width = 30;
+      const int fill = todo.empty() ? width : static_cast<int>(width * n / todo.size());
+      std::cerr << fmt::format("\r[{}{}] {}/{} cases, {:.0f} s elapsed, ETA {:.0f} s ",
+                               std::string(fill, '#'), std::string(width - fill, '.'), n,
+                               todo.size(), el, eta)
+                << (n == todo.size() ? "\n" : "") << std::flush;
+    } else if (todo.size() < 20 || n % (todo.size() / 10) == 0 || n == todo.size()) {
+      std::cerr << fmt::format("tiplab run: {}/{} cases done, {:.1f} s elapsed, ETA {:.0f} s\n", n,
+                               todo.size(), el, eta);
+    }
+  };
+  const auto worker = [&]() {
+    while (true) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo.size()) return;
+      try {
+        RunCase(e, todo[k], o.out_dir, cache);
+      } catch (const std::exception& ex) {
+        std::lock_guard<std::mutex> lock(err_mutex);
+        if (first_error.empty()) first_error = fmt::format("case {}: {}", todo[k], ex.what());
+      }
+      report(++done);
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n_threads = std::max(1, o.threads);
+  for (int t = 1; t < n_threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (!first_error.empty()) throw std::runtime_error(first_error);
+  sum.cases_run = todo.size();
+  sum.simulations = cache.simulations;
+  for (std::size_t i : todo) {
+    std::ifstream in(o.out_dir + "/cases/" + CaseName(i) + ".json");
+    Json j;
+    in >> j;
+    if (!j.value("simulation_ok", false)) ++sum.cases_failed;
+  }
+  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return sum;
+}
+
+}  // namespace tiplab

@@ -1,0 +1,78 @@
+#include "sensors/sensor_model.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "estimation/noise.h"
+
+namespace tiplab {
+
+SensorConfig ReadSensorConfig(const YamlMap& m) {
+  SensorConfig c;
+  c.sample_rate = m.getPositive("sample_rate");
+  c.stroke_noise = m.getNonNegative("stroke_noise");
+  c.stroke_resolution = m.getNonNegative("stroke_resolution");
+  const std::vector<double> b = m.getDoubles("stroke_bias", 3);
+  c.stroke_bias = Eigen::Vector3d(b[0], b[1], b[2]);
+  c.joint_accel = m.getBool("joint_accel");
+  c.joint_accel_noise = m.getNonNegative("joint_accel_noise");
+  const YamlMap imu = m.getMap("imu");
+  c.imu = imu.getBool("enabled");
+  c.imu_angle_noise = imu.getNonNegative("angle_noise");
+  c.imu_rate_noise = imu.getNonNegative("rate_noise");
+  imu.finish();
+  m.finish();
+  return c;
+}
+
+std::size_t TruthStride(double truth_rate, const SensorConfig& c) {
+  const double ratio = truth_rate / c.sample_rate;
+  const long n = std::lround(ratio);
+  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+    throw std::invalid_argument("sensor sample_rate " + std::to_string(c.sample_rate) +
+                                " Hz does not divide the ground truth's output rate " +
+                                std::to_string(truth_rate) + " Hz");
+  }
+  return static_cast<std::size_t>(n);
+}
+
+std::vector<SensorSample> SampleSensors(const std::vector<TruthRecord>& truth, double truth_rate,
+                                        const SensorConfig& c, std::uint64_t seed) {
+  const std::size_t stride = TruthStride(truth_rate, c);
+  // One stream per channel: lengths 0-2, joint accelerations 3-5, IMU 6-9.
+  std::vector<PortableRng> rng;
+  for (std::uint64_t ch = 0; ch < 10; ++ch) rng.emplace_back(DeriveSeed(seed, ch));
+  std::vector<SensorSample> out;
+  out.reserve(truth.size() / stride + 1);
+  for (std::size_t k = 0; k < truth.size(); k += stride) {
+    const TruthRecord& r = truth[k];
+    SensorSample s;
+    s.time = r.t;
+    for (int i = 0; i < 3; ++i) {
+      double len = r.cylinders[i].length + c.stroke_bias[i] + c.stroke_noise * rng[i].standardNormal();
+      if (c.stroke_resolution > 0) len = std::round(len / c.stroke_resolution) * c.stroke_resolution;
+      s.length[i] = len;
+    }
+    if (c.joint_accel) {
+      s.has_joint_accel = true;
+      for (int i = 0; i < 3; ++i) {
+        s.joint_accel[i] = r.joints.qdd[i] + c.joint_accel_noise * rng[3 + i].standardNormal();
+      }
+    }
+    s.swing.angle = r.joints.swing;
+    s.swing.rate = r.joints.swing_rate;
+    s.swing.accel = r.joints.swing_accel;
+    if (c.imu) {
+      s.has_imu = true;
+      s.imu.pitch = r.pitch + c.imu_angle_noise * rng[6].standardNormal();
+      s.imu.roll = r.roll + c.imu_angle_noise * rng[7].standardNormal();
+      s.imu.pitch_rate = r.pitch_rate + c.imu_rate_noise * rng[8].standardNormal();
+      s.imu.roll_rate = r.roll_rate + c.imu_rate_noise * rng[9].standardNormal();
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace tiplab
