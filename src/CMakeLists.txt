@@ -12,6 +12,7 @@ target_link_libraries(tiplab PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_jso
 include(common/sources.cmake)
 include(model/sources.cmake)
 include(kinematics/sources.cmake)
+include(estimation/sources.cmake)
 
 add_executable(tiplab_cli)
 include(cli/sources.cmake)

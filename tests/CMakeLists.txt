@@ -19,3 +19,7 @@ tiplab_add_test(model_tests quick
   model/model_loader_test.cpp)
 tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp)
+tiplab_add_test(estimation_filter_tests quick
+  estimation/noise_test.cpp
+  estimation/filters_test.cpp
+  estimation/differentiator_test.cpp)

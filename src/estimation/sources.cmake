@@ -1,0 +1,5 @@
+target_sources(tiplab PRIVATE
+  estimation/differentiator.cpp
+  estimation/filters.cpp
+  estimation/noise.cpp
+)
