@@ -1,0 +1,36 @@
+// SCZMP's "maximum error scope" (paper, Static Compensation ZMP section): the range that
+// F_diff = ZMP - CoG can take when each cylinder's stroke acceleration stays within its
+// specification |L''_k| <= A_k (model file: cylinders.*.max_acceleration).
+//
+// At a given posture and rates, every mass-centre acceleration is affine in the stroke
+// accelerations: a_i = a_i0 + sum_k S_ik L''_k (a_i0 the velocity (and swing) terms, S_ik the
+// exact kinematic sensitivity), and so is the links' Hdot. F_diff is then a ratio of two affine
+// functions of L'' whose denominator sum m (z'' + g) stays positive over the box, so its extreme
+// values over the box |L''_k| <= A_k lie at the box's 2^3 = 8 corners. The scope is the
+// axis-aligned box [min, max] of F_diff over those corners (it contains F_diff = 0 only when
+// the velocity terms allow it, so it is not symmetric in general).
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "kinematics/excavator_kinematics.h"
+
+namespace tiplab {
+
+struct ScopeBox {
+  bool bounded = false;  // false: the bound does not exist (machine lifts at some corner)
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero();  // per-axis lower bound of F_diff in U [m]
+  Eigen::Vector2d hi = Eigen::Vector2d::Zero();  // upper bound [m]
+  Eigen::Vector2d clamp(const Eigen::Vector2d& v) const;  // identity when !bounded
+};
+
+// Scope at lengths and rates cyl.length, cyl.rate (accelerations ignored) and the measured swing;
+// max_accel the bound A_k per cylinder [m/s^2]; g_U gravity in U.
+ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,
+                             const SwingState& swing, const Eigen::Vector3d& max_accel,
+                             bool rotational_inertia, const Eigen::Vector3d& g_U);
+
+// A symmetric scope |F_diff,x|, |F_diff,y| <= half_width.
+ScopeBox FixedErrorScope(double half_width);
+
+}  // namespace tiplab

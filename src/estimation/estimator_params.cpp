@@ -1,0 +1,97 @@
+#include "estimation/estimator_params.h"
+
+namespace tiplab {
+namespace {
+
+// Reads an optional key over a default.
+void Opt(const YamlMap& m, const char* key, double* v) {
+  if (m.has(key)) *v = m.getDouble(key);
+}
+void OptPositive(const YamlMap& m, const char* key, double* v) {
+  if (m.has(key)) *v = m.getPositive(key);
+}
+void Opt(const YamlMap& m, const char* key, bool* v) {
+  if (m.has(key)) *v = m.getBool(key);
+}
+
+}  // namespace
+
+const char* AccelSourceName(AccelSource s) {
+  return s == AccelSource::kDifferentiate ? "differentiate" : "measured";
+}
+const char* ScopeModeName(ScopeMode m) {
+  switch (m) {
+    case ScopeMode::kNone: return "none";
+    case ScopeMode::kFixed: return "fixed";
+    case ScopeMode::kKinematic: return "kinematic";
+  }
+  return "?";
+}
+const char* FilterTypeName(FilterType f) {
+  return f == FilterType::kFirstOrder ? "first_order" : "butterworth2";
+}
+
+EstimatorParams ReadEstimatorParams(const YamlMap& map) {
+  EstimatorParams p;
+  OptPositive(map, "sample_period", &p.sample_period);
+  Opt(map, "warning_threshold", &p.warning_threshold);
+  if (map.has("accel_source")) {
+    p.accel_source = map.getChoice("accel_source", {"differentiate", "measured"}) == "measured"
+                         ? AccelSource::kMeasured
+                         : AccelSource::kDifferentiate;
+  }
+  Opt(map, "rotational_inertia", &p.rotational_inertia);
+  if (map.has("differentiation")) {
+    const YamlMap d = map.getMap("differentiation");
+    if (d.has("method")) {
+      p.differentiation.method = ParseDiffMethod(
+          d.getChoice("method", {"backward", "one_sided2", "savitzky_golay"}).c_str());
+    }
+    if (d.has("window")) {
+      p.differentiation.window = static_cast<int>(d.getIntInRange("window", 2, kMaxDiffWindow));
+    }
+    if (d.has("order")) p.differentiation.order = static_cast<int>(d.getIntInRange("order", 2, 8));
+    if (p.differentiation.method == DiffMethod::kSavitzkyGolay &&
+        p.differentiation.window <= p.differentiation.order) {
+      d.fail("window must exceed order");
+    }
+    d.finish();
+  }
+  if (map.has("scope")) {
+    const YamlMap s = map.getMap("scope");
+    if (s.has("mode")) {
+      const std::string mode = s.getChoice("mode", {"none", "fixed", "kinematic"});
+      p.scope_mode = mode == "none"    ? ScopeMode::kNone
+                     : mode == "fixed" ? ScopeMode::kFixed
+                                       : ScopeMode::kKinematic;
+    }
+    OptPositive(s, "fixed", &p.scope_fixed);
+    s.finish();
+  }
+  if (map.has("filter")) {
+    const YamlMap f = map.getMap("filter");
+    if (f.has("type")) {
+      p.filter = f.getChoice("type", {"first_order", "butterworth2"}) == "first_order"
+                     ? FilterType::kFirstOrder
+                     : FilterType::kButterworth2;
+    }
+    OptPositive(f, "cutoff_hz", &p.cutoff_hz);
+    if (!(p.cutoff_hz < 0.5 / p.sample_period)) f.fail("cutoff_hz must be below fs/2");
+    f.finish();
+  }
+  if (map.has("kalman")) {
+    const YamlMap k = map.getMap("kalman");
+    OptPositive(k, "jerk_psd", &p.kalman.jerk_psd);
+    OptPositive(k, "length_sigma", &p.kalman.length_sigma);
+    OptPositive(k, "stroke_accel_sigma", &p.kalman.stroke_accel_sigma);
+    OptPositive(k, "joint_accel_sigma", &p.kalman.joint_accel_sigma);
+    Opt(k, "use_accel", &p.kalman.use_accel);
+    Opt(k, "use_imu", &p.kalman.use_imu);
+    Opt(k, "rotational_inertia", &p.kalman.rotational_inertia);
+    k.finish();
+  }
+  map.finish();
+  return p;
+}
+
+}  // namespace tiplab

@@ -1,0 +1,85 @@
+#include "estimation/kalman_zmp_estimator.h"
+
+#include <cmath>
+
+#include "estimation/point_mass_zmp.h"
+
+namespace tiplab {
+
+KalmanZmpEstimator::KalmanZmpEstimator(const ExcavatorKinematics& kin,
+                                       const EstimatorParams& params)
+    : EstimatorBase(kin, params),
+      kf_{StrokeKalman(params.sample_period, params.kalman.jerk_psd),
+          StrokeKalman(params.sample_period, params.kalman.jerk_psd),
+          StrokeKalman(params.sample_period, params.kalman.jerk_psd)} {
+  for (int k = 0; k < kNumCylinders; ++k) {
+    max_accel_[k] = kin_.model().cylinder(static_cast<CylinderId>(k)).max_acceleration;
+  }
+}
+
+void KalmanZmpEstimator::reset() {
+  started_ = false;
+  resetBase();
+}
+
+void KalmanZmpEstimator::fuseJointAccel(int k, double qdd) {
+  // qdd = g L'' + c at the predicted (L, L'): boom and arm from the cylinder triangle,
+  //   q' = d1 L', q'' = d1 L'' + d2 L'^2;
+  // the bucket through the rocker rho and the four-bar bucket(rho):
+  //   bucket'' = b1 (d1 L'' + d2 L'^2) + b2 (d1 L')^2.
+  const Eigen::Vector3d& x = kf_[k].state();
+  const auto d = kin_.cylinderJoint(static_cast<CylinderId>(k)).angleAt(x[0]);
+  if (!d.ok()) return;
+  double g = d.value.d1, c = d.value.d2 * x[1] * x[1];
+  if (k == 2) {
+    const auto pose = kin_.linkage().fromRocker(d.value.angle);
+    if (!pose.ok()) return;
+    const double b1 = pose.value.bucket_d1, b2 = pose.value.bucket_d2;
+    const double rho_d = d.value.d1 * x[1];
+    c = b1 * c + b2 * rho_d * rho_d;
+    g *= b1;
+  }
+  if (std::abs(g) < 1e-12) return;
+  const double sigma = params_.kalman.joint_accel_sigma / std::abs(g);
+  kf_[k].measure(2, (qdd - c) / g, sigma * sigma);
+}
+
+Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
+  const KalmanParams& kp = params_.kalman;
+  const double r_len = kp.length_sigma * kp.length_sigma;
+  if (!started_) {
+    // At rest before the first sample: rate prior of 0.1 m/s, acceleration prior of the spec.
+    for (int k = 0; k < kNumCylinders; ++k) {
+      kf_[k].initialise(sample.length[k], r_len, 0.01, max_accel_[k] * max_accel_[k]);
+    }
+    started_ = true;
+  } else {
+    for (int k = 0; k < kNumCylinders; ++k) {
+      kf_[k].predict();
+      kf_[k].measure(0, sample.length[k], r_len);
+    }
+  }
+  if (kp.use_accel && sample.has_stroke_accel) {
+    const double r = kp.stroke_accel_sigma * kp.stroke_accel_sigma;
+    for (int k = 0; k < kNumCylinders; ++k) kf_[k].measure(2, sample.stroke_accel[k], r);
+  } else if (kp.use_accel && sample.has_joint_accel) {
+    for (int k = 0; k < kNumCylinders; ++k) fuseJointAccel(k, sample.joint_accel[k]);
+  }
+  CylinderState c;
+  for (int k = 0; k < kNumCylinders; ++k) {
+    c.length[k] = kf_[k].state()[0];
+    c.rate[k] = kf_[k].state()[1];
+    c.accel[k] = kf_[k].state()[2];
+  }
+  const auto s = kin_.jointsFromCylinders(c);
+  if (!s.ok()) return invalid(sample.time);
+  const Eigen::Vector3d g = kp.use_imu && sample.has_imu
+                                ? GravityInU(sample.imu.pitch, sample.imu.roll)
+                                : Eigen::Vector3d(0, 0, -kStandardGravity);
+  const MassMotion mm = ComputeMassMotion(kin_, s.value, sample.swing, kp.rotational_inertia);
+  const ZmpResult z = PointMassZmp(kin_.masses(), mm, g);
+  if (!z.ok) return invalid(sample.time);
+  return finish(sample.time, z.zmp, z.force, z.com.z());
+}
+
+}  // namespace tiplab

@@ -1,0 +1,33 @@
+// Our own estimator (docs/estimators.md, "kalman_zmp"): one StrokeKalman per cylinder fuses the
+// measured length with, when the sample has them, the measured stroke accelerations (or the
+// joint accelerations, mapped to a stroke-acceleration measurement through the exact
+// stroke-to-angle derivatives at the predicted state); the filtered (L, L', L'') then go
+// through the exact kinematics to the ZMP (point masses plus, by default, the links' planar
+// I alpha term), with gravity tilted by the undercarriage IMU when kalman.use_imu is set.
+#pragma once
+
+#include <array>
+
+#include "estimation/estimator_base.h"
+#include "estimation/stroke_kalman.h"
+
+namespace tiplab {
+
+class KalmanZmpEstimator final : public EstimatorBase {
+ public:
+  KalmanZmpEstimator(const ExcavatorKinematics& kin, const EstimatorParams& params);
+  Estimate update(const SensorSample& sample) override;
+  void reset() override;
+  const char* name() const override { return "kalman_zmp"; }
+  const StrokeKalman& filter(int cylinder) const { return kf_[cylinder]; }
+
+ private:
+  // Fuses a measured joint acceleration of joint k as a stroke-acceleration measurement.
+  void fuseJointAccel(int k, double qdd);
+
+  std::array<StrokeKalman, kNumCylinders> kf_;
+  Eigen::Vector3d max_accel_;
+  bool started_ = false;
+};
+
+}  // namespace tiplab

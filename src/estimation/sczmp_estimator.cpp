@@ -1,0 +1,43 @@
+#include "estimation/sczmp_estimator.h"
+
+#include "estimation/point_mass_zmp.h"
+
+namespace tiplab {
+
+SczmpEstimator::SczmpEstimator(const ExcavatorKinematics& kin, const EstimatorParams& params)
+    : EstimatorBase(kin, params),
+      motion_(kin_, params),
+      compensator_(params.filter, params.cutoff_hz, params.sample_period) {
+  for (int k = 0; k < kNumCylinders; ++k) {
+    max_accel_[k] = kin_.model().cylinder(static_cast<CylinderId>(k)).max_acceleration;
+  }
+  reset();
+}
+
+void SczmpEstimator::reset() {
+  motion_.reset();
+  compensator_.reset();
+  scope_ = ScopeBox{};
+  resetBase();
+}
+
+Estimate SczmpEstimator::update(const SensorSample& sample) {
+  MechanismState s;
+  CylinderState c;
+  if (!motion_.update(sample, &s, &c)) return invalid(sample.time);
+  const Eigen::Vector3d g(0, 0, -kStandardGravity);
+  const MassMotion mm = ComputeMassMotion(kin_, s, sample.swing, params_.rotational_inertia);
+  const ZmpResult z = PointMassZmp(kin_.masses(), mm, g);
+  if (!z.ok) return invalid(sample.time);
+  switch (params_.scope_mode) {
+    case ScopeMode::kNone: scope_ = ScopeBox{}; break;
+    case ScopeMode::kFixed: scope_ = FixedErrorScope(params_.scope_fixed); break;
+    case ScopeMode::kKinematic:
+      scope_ = KinematicErrorScope(kin_, c, sample.swing, max_accel_, params_.rotational_inertia, g);
+      break;
+  }
+  const Eigen::Vector2d p = compensator_.step(z.com.head<2>(), z.zmp, scope_);
+  return finish(sample.time, p, z.force, z.com.z());
+}
+
+}  // namespace tiplab

@@ -1,0 +1,63 @@
+#include "estimation/stability_measures.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tiplab {
+
+double EdgeMargins::min() const { return std::min(std::min(front, rear), std::min(left, right)); }
+
+SupportRectangle SupportOf(const ExcavatorModel& model) {
+  const Undercarriage& u = model.undercarriage;
+  return SupportRectangle{0.5 * u.track_length, 0.5 * (u.gauge + u.shoe_width)};
+}
+
+EdgeMargins EdgeMarginsOf(const SupportRectangle& r, const Eigen::Vector2d& p) {
+  EdgeMargins m;
+  m.front = r.half_length - p.x();
+  m.rear = r.half_length + p.x();
+  m.left = r.half_width - p.y();
+  m.right = r.half_width + p.y();
+  return m;
+}
+
+double NormalizedMargin(const SupportRectangle& r, const Eigen::Vector2d& p) {
+  return std::min(1.0 - std::abs(p.x()) / r.half_length, 1.0 - std::abs(p.y()) / r.half_width);
+}
+
+double ForceAngleMeasure(const SupportRectangle& r, const Eigen::Vector3d& p_c,
+                         const Eigen::Vector3d& f_r) {
+  const double lx = r.half_length, wy = r.half_width;
+  // Corners counter-clockwise seen from above (z up): the interior is left of each edge.
+  const Eigen::Vector3d v[4] = {{-lx, -wy, 0}, {lx, -wy, 0}, {lx, wy, 0}, {-lx, wy, 0}};
+  const double f_norm = f_r.norm();
+  double beta = HUGE_VAL;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d a = (v[(i + 1) % 4] - v[i]).normalized();
+    const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - a * a.transpose();
+    const Eigen::Vector3d l = proj * (v[(i + 1) % 4] - p_c);  // p_c -> tip-over axis
+    const Eigen::Vector3d f = proj * f_r;
+    const Eigen::Vector3d f_hat = f.normalized(), l_hat = l.normalized();
+    // sigma = +1 when f lies on the interior side of l (rotation from l to f about a positive).
+    const double sigma = l.cross(f).dot(a) >= 0 ? 1.0 : -1.0;
+    const double theta = sigma * std::acos(std::clamp(f_hat.dot(l_hat), -1.0, 1.0));
+    const Eigen::Vector3d d = -l + l.dot(f_hat) * f_hat;  // moment arm of f about the axis
+    beta = std::min(beta, theta * d.norm() * f_norm);
+  }
+  return beta;
+}
+
+void CompleteEstimate(const SupportRectangle& r, double fasm_at_rest, double warning_threshold,
+                      const Eigen::Vector3d& f_r, double com_height, Estimate* e) {
+  e->margins = EdgeMarginsOf(r, e->point);
+  e->normalized_margin = NormalizedMargin(r, e->point);
+  // The point of f_r's line of action at the centre-of-mass height (f_r.z < 0 while the machine
+  // is pressed onto the ground).
+  Eigen::Vector3d p_c(e->point.x(), e->point.y(), 0.0);
+  if (f_r.z() < 0) p_c += (com_height / f_r.z()) * f_r;
+  p_c.z() = com_height;
+  e->fasm = ForceAngleMeasure(r, p_c, f_r) / fasm_at_rest;
+  e->warning = !e->valid || e->normalized_margin < warning_threshold;
+}
+
+}  // namespace tiplab

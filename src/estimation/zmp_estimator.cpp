@@ -1,0 +1,25 @@
+#include "estimation/zmp_estimator.h"
+
+#include "estimation/point_mass_zmp.h"
+
+namespace tiplab {
+
+ZmpEstimator::ZmpEstimator(const ExcavatorKinematics& kin, const EstimatorParams& params)
+    : EstimatorBase(kin, params), motion_(kin_, params) {}
+
+void ZmpEstimator::reset() {
+  motion_.reset();
+  resetBase();
+}
+
+Estimate ZmpEstimator::update(const SensorSample& sample) {
+  MechanismState s;
+  CylinderState c;
+  if (!motion_.update(sample, &s, &c)) return invalid(sample.time);
+  const MassMotion mm = ComputeMassMotion(kin_, s, sample.swing, params_.rotational_inertia);
+  const ZmpResult z = PointMassZmp(kin_.masses(), mm, Eigen::Vector3d(0, 0, -kStandardGravity));
+  if (!z.ok) return invalid(sample.time);
+  return finish(sample.time, z.zmp, z.force, z.com.z());
+}
+
+}  // namespace tiplab
