@@ -23,3 +23,5 @@ tiplab_add_test(estimation_filter_tests quick
   estimation/noise_test.cpp
   estimation/filters_test.cpp
   estimation/differentiator_test.cpp)
+tiplab_add_test(estimation_tests quick
+  estimation/estimators_test.cpp)
