@@ -24,4 +24,6 @@ tiplab_add_test(estimation_filter_tests quick
   estimation/filters_test.cpp
   estimation/differentiator_test.cpp)
 tiplab_add_test(estimation_tests quick
-  estimation/estimators_test.cpp)
+  estimation/estimators_test.cpp
+  estimation/sczmp_test.cpp
+  estimation/stability_measures_test.cpp)
