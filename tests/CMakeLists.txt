@@ -26,4 +26,9 @@ tiplab_add_test(estimation_filter_tests quick
 tiplab_add_test(estimation_tests quick
   estimation/estimators_test.cpp
   estimation/sczmp_test.cpp
-  estimation/stability_measures_test.cpp)
+  estimation/stability_measures_test.cpp
+  estimation/determinism_test.cpp
+  estimation/sample_stream.cpp)
+tiplab_add_test(estimation_alloc_tests quick
+  estimation/estimator_alloc_test.cpp
+  estimation/sample_stream.cpp)

@@ -1,0 +1,31 @@
+// A noisy sensor stream for tests and benchmarks: the sinusoidal strokes of
+// estimation_test_support.h, exact joint accelerations with Gaussian noise added (the paper's
+// disturbance), lengths with Gaussian noise, portable noise (estimation/noise.h).
+#pragma once
+
+#include <vector>
+
+#include "estimation/noise.h"
+#include "estimation_test_support.h"
+
+namespace tiplab {
+namespace testing_support {
+
+struct StreamConfig {
+  double sample_period = 0.01;   // [s]
+  int samples = 300;
+  double length_sigma = 1e-4;    // [m]
+  double joint_accel_sigma = 2;  // [rad/s^2]
+  std::uint64_t seed = 1;
+};
+
+struct StreamPoint {
+  SensorSample sample;
+  Eigen::Vector2d true_zmp;  // exact point-mass ZMP with the links' I alpha (noise-free)
+};
+
+std::vector<StreamPoint> MakeNoisyStream(const ExcavatorKinematics& kin,
+                                         const StrokeTrajectory& traj, const StreamConfig& cfg);
+
+}  // namespace testing_support
+}  // namespace tiplab
