@@ -28,6 +28,8 @@ tiplab_add_test(estimation_tests quick
   estimation/sczmp_test.cpp
   estimation/stability_measures_test.cpp
   estimation/determinism_test.cpp
+  estimation/accuracy_test.cpp
+  estimation/estimator_params_test.cpp
   estimation/sample_stream.cpp)
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp

@@ -24,7 +24,7 @@ enum class ScopeMode {
 enum class FilterType { kFirstOrder, kButterworth2 };
 
 struct KalmanParams {
-  double jerk_psd = 4.0;            // white stroke-jerk spectral density [m^2/s^5]
+  double jerk_psd = 1.0;            // white stroke-jerk spectral density [m^2/s^5]
   double length_sigma = 1e-4;       // length measurement noise [m]
   double stroke_accel_sigma = 0.5;  // stroke-acceleration measurement noise [m/s^2]
   double joint_accel_sigma = 2.0;   // joint-acceleration measurement noise [rad/s^2]
