@@ -1,1 +1,7 @@
+# Google Benchmark programs. Run from the build tree, e.g.
+#   ./build/opt/benchmarks/estimator_benchmark --benchmark_min_time=0.5
+find_package(benchmark REQUIRED)
 
+add_executable(estimator_benchmark estimator_benchmark.cpp)
+target_link_libraries(estimator_benchmark PRIVATE tiplab benchmark::benchmark tiplab_warnings)
+target_compile_definitions(estimator_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

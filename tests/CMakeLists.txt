@@ -30,6 +30,7 @@ tiplab_add_test(estimation_tests quick
   estimation/determinism_test.cpp
   estimation/accuracy_test.cpp
   estimation/estimator_params_test.cpp
+  estimation/mass_kinematics_test.cpp
   estimation/sample_stream.cpp)
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp

@@ -12,7 +12,8 @@ Estimate CogEstimator::update(const SensorSample& sample) {
   c.length = sample.length;
   const auto joints = kin_.jointsFromCylinders(c);
   if (!joints.ok()) return invalid(sample.time);
-  const Eigen::Vector3d com = kin_.centreOfMass(joints.value, sample.swing);
+  mk_.setPosture(joints.value, sample.swing.angle);
+  const Eigen::Vector3d com = mk_.centreOfMass();
   return finish(sample.time, com.head<2>(),
                 total_mass_ * Eigen::Vector3d(0, 0, -kStandardGravity), com.z());
 }

@@ -19,29 +19,22 @@ ScopeBox FixedErrorScope(double half_width) {
   return b;
 }
 
-ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,
-                             const SwingState& swing, const Eigen::Vector3d& max_accel,
+ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematics& mk,
+                             const MechanismState& s, const MassMotion& at_s,
+                             const CylinderState& cyl, const Eigen::Vector3d& max_accel,
                              bool rotational_inertia, const Eigen::Vector3d& g_U) {
-  ScopeBox box;
-  // Velocity terms: the motion with zero stroke accelerations.
-  CylinderState c0 = cyl;
-  c0.accel.setZero();
-  const auto s0 = kin.jointsFromCylinders(c0);
-  if (!s0.ok()) return box;
-  const MassMotion base = ComputeMassMotion(kin, s0.value, swing, rotational_inertia);
-
-  // Sensitivities: the motion at rest in this posture for a unit stroke acceleration of one
+  // Sensitivities S_k: the motion at rest in this posture for a unit stroke acceleration of one
   // cylinder (then a = J q'' exactly). dq/dL from the cylinder triangle; the bucket cylinder
   // drives the rocker, which drives bucket and link through the four-bar's transmission.
-  MechanismState rest = s0.value;
+  MechanismState rest = s;
   rest.qd.setZero();
   rest.qdd.setZero();
   rest.rocker_d = rest.rocker_dd = rest.link_d = rest.link_dd = 0;
-  const SwingState still{swing.angle, 0.0, 0.0};
-  std::array<MassMotion, kNumCylinders> sens;
+  std::array<ZmpSums, kNumCylinders> sens;  // linear parts of the ZMP sums per unit L''_k
+  MassMotion unit_motion;
   for (int k = 0; k < kNumCylinders; ++k) {
     const auto d = kin.cylinderJoint(static_cast<CylinderId>(k)).angleAt(cyl.length[k]);
-    if (!d.ok()) return box;
+    if (!d.ok()) return ScopeBox{};
     MechanismState u = rest;
     if (k < 2) {
       u.qdd[k] = d.value.d1;
@@ -50,33 +43,42 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState
       u.qdd[2] = u.rocker_dd / rest.rocker_per_bucket;
       u.link_dd = rest.link_per_bucket * u.qdd[2];
     }
-    sens[k] = ComputeMassMotion(kin, u, still, rotational_inertia);
+    mk.motion(u, 0.0, 0.0, rotational_inertia, &unit_motion);
+    sens[k] = ZmpMomentSums(mk.masses(), unit_motion, Eigen::Vector3d::Zero());
   }
+  // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
+  ZmpSums base = ZmpMomentSums(mk.masses(), at_s, g_U);
+  for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
+  const Eigen::Vector3d com = mk.centreOfMass();
 
-  // F_diff at the 8 corners of the acceleration box.
+  // F_diff = (mx / fz, my / fz) - CoG at the 8 corners of the acceleration box.
+  ScopeBox box;
   box.lo = Eigen::Vector2d::Constant(HUGE_VAL);
   box.hi = Eigen::Vector2d::Constant(-HUGE_VAL);
-  MassMotion corner = base;
   for (int mask = 0; mask < 8; ++mask) {
-    double sign[kNumCylinders];
-    for (int k = 0; k < kNumCylinders; ++k) sign[k] = (mask >> k) & 1 ? 1.0 : -1.0;
-    for (int i = 0; i < kNumBodies; ++i) {
-      Eigen::Vector3d a = base.bodies[i].a;
-      for (int k = 0; k < kNumCylinders; ++k) a += sign[k] * max_accel[k] * sens[k].bodies[i].a;
-      corner.bodies[i].a = a;
-    }
-    corner.hdot_xy = base.hdot_xy;
+    ZmpSums corner = base;
     for (int k = 0; k < kNumCylinders; ++k) {
-      corner.hdot_xy += sign[k] * max_accel[k] * sens[k].hdot_xy;
+      corner += sens[k].scaled(((mask >> k) & 1 ? 1.0 : -1.0) * max_accel[k]);
     }
-    const ZmpResult z = PointMassZmp(kin.masses(), corner, g_U);
-    if (!z.ok) return ScopeBox{};
-    const Eigen::Vector2d f_diff = z.zmp - z.com.head<2>();
+    if (!(corner.fz > 0)) return ScopeBox{};
+    const Eigen::Vector2d f_diff(corner.mx / corner.fz - com.x(), corner.my / corner.fz - com.y());
     box.lo = box.lo.cwiseMin(f_diff);
     box.hi = box.hi.cwiseMax(f_diff);
   }
   box.bounded = true;
   return box;
+}
+
+ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,
+                             const SwingState& swing, const Eigen::Vector3d& max_accel,
+                             bool rotational_inertia, const Eigen::Vector3d& g_U) {
+  const auto s = kin.jointsFromCylinders(cyl);
+  if (!s.ok()) return ScopeBox{};
+  MassKinematics mk(kin);
+  mk.setPosture(s.value, swing.angle);
+  MassMotion at_s;
+  mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &at_s);
+  return KinematicErrorScope(kin, mk, s.value, at_s, cyl, max_accel, rotational_inertia, g_U);
 }
 
 }  // namespace tiplab

@@ -13,6 +13,7 @@
 
 #include <Eigen/Dense>
 
+#include "estimation/mass_kinematics.h"
 #include "kinematics/excavator_kinematics.h"
 
 namespace tiplab {
@@ -24,8 +25,16 @@ struct ScopeBox {
   Eigen::Vector2d clamp(const Eigen::Vector2d& v) const;  // identity when !bounded
 };
 
-// Scope at lengths and rates cyl.length, cyl.rate (accelerations ignored) and the measured swing;
-// max_accel the bound A_k per cylinder [m/s^2]; g_U gravity in U.
+// Scope at the posture and rates of s (mk's posture set to s and the swing angle), given the
+// motion at_s = mk.motion(s, swing rate, swing accel) and the stroke accelerations that go with
+// s (cyl.accel; cyl.length the lengths of s): a_i0 = a_i(s) - sum_k S_ik L''_k. max_accel the
+// bound A_k per cylinder [m/s^2]; g_U gravity in U. Arithmetic only, plus 3 cylinder inverses.
+ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematics& mk,
+                             const MechanismState& s, const MassMotion& at_s,
+                             const CylinderState& cyl, const Eigen::Vector3d& max_accel,
+                             bool rotational_inertia, const Eigen::Vector3d& g_U);
+
+// Convenience form (tests, tools): from lengths, rates and stroke accelerations and the swing.
 ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,
                              const SwingState& swing, const Eigen::Vector3d& max_accel,
                              bool rotational_inertia, const Eigen::Vector3d& g_U);

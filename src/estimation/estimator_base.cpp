@@ -8,6 +8,7 @@ namespace tiplab {
 
 EstimatorBase::EstimatorBase(const ExcavatorKinematics& kin, const EstimatorParams& params)
     : kin_(kin),
+      mk_(kin_),
       params_(params),
       support_(SupportOf(kin.model())),
       total_mass_(kin.model().totalMass()) {

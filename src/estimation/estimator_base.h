@@ -4,6 +4,7 @@
 
 #include "estimation/estimator.h"
 #include "estimation/estimator_params.h"
+#include "estimation/mass_kinematics.h"
 #include "estimation/stability_measures.h"
 
 namespace tiplab {
@@ -25,6 +26,7 @@ class EstimatorBase : public Estimator {
   void resetBase();
 
   const ExcavatorKinematics kin_;
+  MassKinematics mk_;  // fast mass-centre kinematics of kin_'s model (posture cache)
   const EstimatorParams params_;
   const SupportRectangle support_;
   const double total_mass_;

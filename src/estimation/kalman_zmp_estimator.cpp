@@ -76,8 +76,10 @@ Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   const Eigen::Vector3d g = kp.use_imu && sample.has_imu
                                 ? GravityInU(sample.imu.pitch, sample.imu.roll)
                                 : Eigen::Vector3d(0, 0, -kStandardGravity);
-  const MassMotion mm = ComputeMassMotion(kin_, s.value, sample.swing, kp.rotational_inertia);
-  const ZmpResult z = PointMassZmp(kin_.masses(), mm, g);
+  mk_.setPosture(s.value, sample.swing.angle);
+  MassMotion mm;
+  mk_.motion(s.value, sample.swing.rate, sample.swing.accel, kp.rotational_inertia, &mm);
+  const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
   return finish(sample.time, z.zmp, z.force, z.com.z());
 }

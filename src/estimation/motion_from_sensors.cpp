@@ -32,6 +32,15 @@ bool MotionFromSensors::update(const SensorSample& sample, MechanismState* s,
     joints.value.qdd = sample.joint_accel;
     joints = kin_.completeLinkage(joints.value);
     if (!joints.ok()) return false;
+    // The stroke accelerations that go with them: q'' = d1 L'' + d2 L'^2 per cylinder triangle
+    // (the bucket cylinder's angle is the rocker's).
+    const MechanismState& st = joints.value;
+    const double angle_dd[kNumCylinders] = {st.qdd[0], st.qdd[1], st.rocker_dd};
+    for (int i = 0; i < kNumCylinders; ++i) {
+      const auto d = kin_.cylinderJoint(static_cast<CylinderId>(i)).angleAt(c.length[i]);
+      if (!d.ok()) return false;
+      c.accel[i] = (angle_dd[i] - d.value.d2 * c.rate[i] * c.rate[i]) / d.value.d1;
+    }
   }
   *s = joints.value;
   *cyl = c;

@@ -18,7 +18,8 @@ class MotionFromSensors {
   MotionFromSensors(const ExcavatorKinematics& kin, const EstimatorParams& p);
 
   // False when the lengths are out of the mechanism's range or the configured acceleration
-  // source is missing from the sample; *s is then unchanged.
+  // source is missing from the sample; *s is then unchanged. *cyl receives lengths, rates and the
+  // stroke accelerations consistent with *s (also when joint accelerations were given).
   bool update(const SensorSample& sample, MechanismState* s, CylinderState* cyl);
   void reset();
 

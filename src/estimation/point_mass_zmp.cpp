@@ -43,6 +43,21 @@ ZmpResult PointMassZmp(const std::array<double, kNumBodies>& masses, const MassM
   return r;
 }
 
+ZmpSums ZmpMomentSums(const std::array<double, kNumBodies>& masses, const MassMotion& motion,
+                      const Eigen::Vector3d& g_U) {
+  ZmpSums r;
+  for (int i = 0; i < kNumBodies; ++i) {
+    const PointMotion& b = motion.bodies[i];
+    const Eigen::Vector3d fi = masses[i] * (b.a - g_U);
+    r.fz += fi.z();
+    r.mx += b.p.x() * fi.z() - b.p.z() * fi.x();
+    r.my += b.p.y() * fi.z() - b.p.z() * fi.y();
+  }
+  r.mx -= motion.hdot_xy.y();
+  r.my += motion.hdot_xy.x();
+  return r;
+}
+
 Eigen::Vector3d GravityInU(double pitch, double roll) {
   // g_U = Rx(roll)^T Ry(pitch)^T (0, 0, -g).
   const double g = kStandardGravity;

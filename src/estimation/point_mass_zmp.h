@@ -42,6 +42,17 @@ struct ZmpResult {
 ZmpResult PointMassZmp(const std::array<double, kNumBodies>& masses, const MassMotion& motion,
                        const Eigen::Vector3d& g_U);
 
+// The three sums of the ZMP, x = mx / fz, y = my / fz:
+//   fz = sum F_iz, mx = sum (x_i F_iz - z_i F_ix) - Hdot_y, my = sum (y_i F_iz - z_i F_iy) + Hdot_x.
+// They are linear in (a_i - g_U, Hdot) at fixed positions, which the error scope exploits.
+struct ZmpSums {
+  double fz = 0, mx = 0, my = 0;
+  ZmpSums& operator+=(const ZmpSums& o) { fz += o.fz, mx += o.mx, my += o.my; return *this; }
+  ZmpSums scaled(double k) const { return ZmpSums{k * fz, k * mx, k * my}; }
+};
+ZmpSums ZmpMomentSums(const std::array<double, kNumBodies>& masses, const MassMotion& motion,
+                      const Eigen::Vector3d& g_U);
+
 // Gravity in U for an undercarriage attitude (sensor_sample.h convention): R_WU^T (0, 0, -g).
 Eigen::Vector3d GravityInU(double pitch, double roll);
 

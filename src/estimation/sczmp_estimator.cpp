@@ -26,14 +26,16 @@ Estimate SczmpEstimator::update(const SensorSample& sample) {
   CylinderState c;
   if (!motion_.update(sample, &s, &c)) return invalid(sample.time);
   const Eigen::Vector3d g(0, 0, -kStandardGravity);
-  const MassMotion mm = ComputeMassMotion(kin_, s, sample.swing, params_.rotational_inertia);
-  const ZmpResult z = PointMassZmp(kin_.masses(), mm, g);
+  mk_.setPosture(s, sample.swing.angle);
+  MassMotion mm;
+  mk_.motion(s, sample.swing.rate, sample.swing.accel, params_.rotational_inertia, &mm);
+  const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
   switch (params_.scope_mode) {
     case ScopeMode::kNone: scope_ = ScopeBox{}; break;
     case ScopeMode::kFixed: scope_ = FixedErrorScope(params_.scope_fixed); break;
     case ScopeMode::kKinematic:
-      scope_ = KinematicErrorScope(kin_, c, sample.swing, max_accel_, params_.rotational_inertia, g);
+      scope_ = KinematicErrorScope(kin_, mk_, s, mm, c, max_accel_, params_.rotational_inertia, g);
       break;
   }
   const Eigen::Vector2d p = compensator_.step(z.com.head<2>(), z.zmp, scope_);

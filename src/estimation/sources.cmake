@@ -7,6 +7,7 @@ target_sources(tiplab PRIVATE
   estimation/estimator_params.cpp
   estimation/filters.cpp
   estimation/kalman_zmp_estimator.cpp
+  estimation/mass_kinematics.cpp
   estimation/motion_from_sensors.cpp
   estimation/noise.cpp
   estimation/point_mass_zmp.cpp

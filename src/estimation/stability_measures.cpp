@@ -28,21 +28,26 @@ double NormalizedMargin(const SupportRectangle& r, const Eigen::Vector2d& p) {
 double ForceAngleMeasure(const SupportRectangle& r, const Eigen::Vector3d& p_c,
                          const Eigen::Vector3d& f_r) {
   const double lx = r.half_length, wy = r.half_width;
-  // Corners counter-clockwise seen from above (z up): the interior is left of each edge.
+  // Corners counter-clockwise seen from above (z up): the interior is left of each edge. The
+  // edges are axis-aligned, so projecting onto the plane normal to the axis a_i zeroes one
+  // coordinate. With cross = (l_i x f_i) . a_i and dot = l_i . f_i:
+  //   theta_i = sigma_i acos(f_hat . l_hat) = atan2(cross, dot)   (sigma_i = sign of cross),
+  //   |d_i| = |l_i x f_hat_i| = |cross| / |f_i|.
   const Eigen::Vector3d v[4] = {{-lx, -wy, 0}, {lx, -wy, 0}, {lx, wy, 0}, {-lx, wy, 0}};
+  const Eigen::Vector3d axis[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
   const double f_norm = f_r.norm();
   double beta = HUGE_VAL;
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d a = (v[(i + 1) % 4] - v[i]).normalized();
-    const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - a * a.transpose();
-    const Eigen::Vector3d l = proj * (v[(i + 1) % 4] - p_c);  // p_c -> tip-over axis
-    const Eigen::Vector3d f = proj * f_r;
-    const Eigen::Vector3d f_hat = f.normalized(), l_hat = l.normalized();
-    // sigma = +1 when f lies on the interior side of l (rotation from l to f about a positive).
-    const double sigma = l.cross(f).dot(a) >= 0 ? 1.0 : -1.0;
-    const double theta = sigma * std::acos(std::clamp(f_hat.dot(l_hat), -1.0, 1.0));
-    const Eigen::Vector3d d = -l + l.dot(f_hat) * f_hat;  // moment arm of f about the axis
-    beta = std::min(beta, theta * d.norm() * f_norm);
+    const int along = i % 2 == 0 ? 0 : 1;  // coordinate along the axis
+    Eigen::Vector3d l = v[(i + 1) % 4] - p_c;  // p_c -> tip-over axis
+    Eigen::Vector3d f = f_r;
+    l[along] = 0;
+    f[along] = 0;
+    const double cross = l.cross(f).dot(axis[i]);
+    const double theta = std::atan2(cross, l.dot(f));
+    const double f_perp = f.norm();
+    const double d = f_perp > 0 ? std::abs(cross) / f_perp : l.norm();
+    beta = std::min(beta, theta * d * f_norm);
   }
   return beta;
 }

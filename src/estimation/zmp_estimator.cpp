@@ -16,8 +16,10 @@ Estimate ZmpEstimator::update(const SensorSample& sample) {
   MechanismState s;
   CylinderState c;
   if (!motion_.update(sample, &s, &c)) return invalid(sample.time);
-  const MassMotion mm = ComputeMassMotion(kin_, s, sample.swing, params_.rotational_inertia);
-  const ZmpResult z = PointMassZmp(kin_.masses(), mm, Eigen::Vector3d(0, 0, -kStandardGravity));
+  mk_.setPosture(s, sample.swing.angle);
+  MassMotion mm;
+  mk_.motion(s, sample.swing.rate, sample.swing.accel, params_.rotational_inertia, &mm);
+  const ZmpResult z = PointMassZmp(mk_.masses(), mm, Eigen::Vector3d(0, 0, -kStandardGravity));
   if (!z.ok) return invalid(sample.time);
   return finish(sample.time, z.zmp, z.force, z.com.z());
 }

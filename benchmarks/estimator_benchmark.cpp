@@ -1,0 +1,142 @@
+// Cost of one Estimator::update (ns per sample) for every estimator, on the scale model with a
+// noisy sinusoidal stream of 1000 samples (lengths and joint accelerations), plus the kinematic
+// building blocks it is made of. Results: docs/performance.md, "Estimators".
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "estimation/error_scope.h"
+#include "estimation/estimator_factory.h"
+#include "estimation/mass_kinematics.h"
+#include "estimation/stability_measures.h"
+#include "estimation/noise.h"
+#include "estimation/point_mass_zmp.h"
+#include "model/model_loader.h"
+
+namespace tiplab {
+namespace {
+
+struct Fixture {
+  ExcavatorModel model = LoadModel(std::string(TIPLAB_SOURCE_DIR) + "/models/paper_scale.yaml");
+  ExcavatorKinematics kin{model};
+  std::vector<SensorSample> stream;
+
+  Fixture() {
+    PortableRng rng(DeriveSeed(1, 0));
+    for (int n = 0; n < 1000; ++n) {
+      const double t = 0.01 * n;
+      CylinderState c;
+      for (int k = 0; k < 3; ++k) {
+        const CylinderParams& p = model.cylinders[k];
+        const double mid = 0.5 * (p.length_min + p.length_max), amp = 0.3 * p.stroke_range();
+        const double w = 2 * M_PI * 0.8 * (1 + 0.15 * k);
+        c.length[k] = mid + amp * std::sin(w * t + k);
+        c.rate[k] = amp * w * std::cos(w * t + k);
+        c.accel[k] = -amp * w * w * std::sin(w * t + k);
+      }
+      const auto s = kin.jointsFromCylinders(c);
+      SensorSample smp;
+      smp.time = t;
+      for (int k = 0; k < 3; ++k) smp.length[k] = c.length[k] + rng.normal(0, 1e-4);
+      smp.has_joint_accel = true;
+      for (int k = 0; k < 3; ++k) smp.joint_accel[k] = s.value.qdd[k] + rng.normal(0, 2.0);
+      smp.swing = SwingState{0.3 * std::sin(t), 0.3 * std::cos(t), -0.3 * std::sin(t)};
+      stream.push_back(smp);
+    }
+  }
+};
+
+const Fixture& TheFixture() {
+  static const Fixture f;
+  return f;
+}
+
+void BM_Update(benchmark::State& state, std::string name, AccelSource source) {
+  const Fixture& f = TheFixture();
+  EstimatorParams p;
+  p.accel_source = source;
+  auto est = MakeEstimator(name, p, f.kin);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Estimate e = est->update(f.stream[i]);
+    benchmark::DoNotOptimize(e);
+    if (++i == f.stream.size()) {
+      i = 0;
+      est->reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+BENCHMARK_CAPTURE(BM_Update, cog, std::string("cog"), AccelSource::kDifferentiate);
+BENCHMARK_CAPTURE(BM_Update, zmp_differentiate, std::string("zmp"), AccelSource::kDifferentiate);
+BENCHMARK_CAPTURE(BM_Update, zmp_measured, std::string("zmp"), AccelSource::kMeasured);
+BENCHMARK_CAPTURE(BM_Update, sczmp_differentiate, std::string("sczmp"),
+                  AccelSource::kDifferentiate);
+BENCHMARK_CAPTURE(BM_Update, sczmp_measured, std::string("sczmp"), AccelSource::kMeasured);
+BENCHMARK_CAPTURE(BM_Update, kalman_zmp, std::string("kalman_zmp"), AccelSource::kMeasured);
+
+// Building blocks.
+void BM_JointsFromCylinders(benchmark::State& state) {
+  const Fixture& f = TheFixture();
+  CylinderState c;
+  c.length = f.stream[10].length;
+  for (auto _ : state) benchmark::DoNotOptimize(f.kin.jointsFromCylinders(c));
+}
+BENCHMARK(BM_JointsFromCylinders);
+
+void BM_BodyMotions(benchmark::State& state) {
+  const Fixture& f = TheFixture();
+  CylinderState c;
+  c.length = f.stream[10].length;
+  const MechanismState s = f.kin.jointsFromCylinders(c).value;
+  for (auto _ : state) benchmark::DoNotOptimize(f.kin.bodyMotions(s, f.stream[10].swing));
+}
+BENCHMARK(BM_BodyMotions);
+
+void BM_MassKinematics(benchmark::State& state) {
+  const Fixture& f = TheFixture();
+  CylinderState c;
+  c.length = f.stream[10].length;
+  const MechanismState s = f.kin.jointsFromCylinders(c).value;
+  MassKinematics mk(f.kin);
+  MassMotion mm;
+  for (auto _ : state) {
+    mk.setPosture(s, f.stream[10].swing.angle);
+    mk.motion(s, 0.1, 0.2, false, &mm);
+    benchmark::DoNotOptimize(mm);
+  }
+}
+BENCHMARK(BM_MassKinematics);
+
+void BM_CompleteEstimate(benchmark::State& state) {
+  const SupportRectangle r{0.1, 0.1};
+  Estimate e;
+  e.valid = true;
+  e.point = Eigen::Vector2d(0.02, 0.01);
+  const Eigen::Vector3d f(1, 2, -300);
+  for (auto _ : state) {
+    CompleteEstimate(r, 1.0, 0.1, f, 0.1, &e);
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_CompleteEstimate);
+
+void BM_KinematicErrorScope(benchmark::State& state) {
+  const Fixture& f = TheFixture();
+  CylinderState c;
+  c.length = f.stream[10].length;
+  c.rate = Eigen::Vector3d(0.05, -0.03, 0.01);
+  const Eigen::Vector3d amax(1, 1, 1), g(0, 0, -kStandardGravity);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(KinematicErrorScope(f.kin, c, f.stream[10].swing, amax, false, g));
+  }
+}
+BENCHMARK(BM_KinematicErrorScope);
+
+}  // namespace
+}  // namespace tiplab
+
+BENCHMARK_MAIN();

@@ -1,0 +1,48 @@
+#include "estimation/mass_kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include "estimation/noise.h"
+#include "estimation_test_support.h"
+
+namespace tiplab {
+namespace {
+
+// Same arithmetic as ExcavatorKinematics in a different order: a few ulp of the largest term.
+constexpr double kRelTol = 1e-12;
+
+TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
+  for (const auto& path : testing_support::ModelPaths()) {
+    const ExcavatorModel model = LoadModel(path);
+    const ExcavatorKinematics kin(model);
+    MassKinematics mk(kin);
+    PortableRng rng(DeriveSeed(3, 0));
+    const double scale = model.undercarriage.track_length;
+    for (int n = 0; n < 50; ++n) {
+      CylinderState c;
+      for (int k = 0; k < 3; ++k) {
+        c.length[k] = testing_support::LengthAt(model, k, 0.05 + 0.9 * rng.uniform());
+        c.rate[k] = rng.normal(0, 0.2 * scale);
+        c.accel[k] = rng.normal(0, 2.0 * scale);
+      }
+      const SwingState swing{rng.normal(0, 2), rng.normal(0, 0.5), rng.normal(0, 1)};
+      const auto s = kin.jointsFromCylinders(c);
+      ASSERT_TRUE(s.ok());
+      const BodyMotions ref = kin.bodyMotions(s.value, swing);
+      const MassMotion ref_rot = ComputeMassMotion(kin, s.value, swing, true);
+      mk.setPosture(s.value, swing.angle);
+      MassMotion got;
+      mk.motion(s.value, swing.rate, swing.accel, true, &got);
+      for (int i = 0; i < kNumBodies; ++i) {
+        EXPECT_LT((got.bodies[i].p - ref[i].p).norm(), kRelTol * scale) << i;
+        EXPECT_LT((got.bodies[i].v - ref[i].v).norm(), kRelTol * (1 + ref[i].v.norm())) << i;
+        EXPECT_LT((got.bodies[i].a - ref[i].a).norm(), kRelTol * (1 + ref[i].a.norm())) << i;
+      }
+      EXPECT_LT((got.hdot_xy - ref_rot.hdot_xy).norm(), kRelTol * (1 + ref_rot.hdot_xy.norm()));
+      EXPECT_LT((mk.centreOfMass() - kin.centreOfMass(s.value, swing)).norm(), kRelTol * scale);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tiplab
