@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "estimation/point_mass_zmp.h"
+#include "estimation/stroke_jacobian.h"
 
 namespace tiplab {
 
@@ -32,14 +33,13 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematic
   rest.rocker_d = rest.rocker_dd = rest.link_d = rest.link_dd = 0;
   std::array<ZmpSums, kNumCylinders> sens;  // linear parts of the ZMP sums per unit L''_k
   MassMotion unit_motion;
+  const Eigen::Vector3d d1 = StrokeToAngleRates(kin, s, cyl.length);
   for (int k = 0; k < kNumCylinders; ++k) {
-    const auto d = kin.cylinderJoint(static_cast<CylinderId>(k)).angleAt(cyl.length[k]);
-    if (!d.ok()) return ScopeBox{};
     MechanismState u = rest;
     if (k < 2) {
-      u.qdd[k] = d.value.d1;
+      u.qdd[k] = d1[k];
     } else {
-      u.rocker_dd = d.value.d1;
+      u.rocker_dd = d1[k];
       u.qdd[2] = u.rocker_dd / rest.rocker_per_bucket;
       u.link_dd = rest.link_per_bucket * u.qdd[2];
     }

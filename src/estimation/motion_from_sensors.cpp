@@ -1,5 +1,7 @@
 #include "estimation/motion_from_sensors.h"
 
+#include "estimation/stroke_jacobian.h"
+
 namespace tiplab {
 
 MotionFromSensors::MotionFromSensors(const ExcavatorKinematics& kin, const EstimatorParams& p)
@@ -28,19 +30,23 @@ bool MotionFromSensors::update(const SensorSample& sample, MechanismState* s,
   auto joints = kin_.jointsFromCylinders(c);
   if (!joints.ok()) return false;
   if (measured && !sample.has_stroke_accel) {
-    // Joint accelerations given: the linkage follows the bucket's.
-    joints.value.qdd = sample.joint_accel;
-    joints = kin_.completeLinkage(joints.value);
-    if (!joints.ok()) return false;
-    // The stroke accelerations that go with them: q'' = d1 L'' + d2 L'^2 per cylinder triangle
-    // (the bucket cylinder's angle is the rocker's).
-    const MechanismState& st = joints.value;
-    const double angle_dd[kNumCylinders] = {st.qdd[0], st.qdd[1], st.rocker_dd};
-    for (int i = 0; i < kNumCylinders; ++i) {
-      const auto d = kin_.cylinderJoint(static_cast<CylinderId>(i)).angleAt(c.length[i]);
-      if (!d.ok()) return false;
-      c.accel[i] = (angle_dd[i] - d.value.d2 * c.rate[i] * c.rate[i]) / d.value.d1;
+    // Joint accelerations given. Every joint acceleration is affine in the stroke accelerations
+    // at fixed lengths and rates, with slope dq/dL (the bucket through the rocker:
+    // bucket'' = b1 rocker'' + b2 rocker'^2, link'' = l1 rocker'' + l2 rocker'^2), so the state
+    // for the measured accelerations follows from the one for the differentiated strokes by
+    // linear corrections; the stroke accelerations that go with them likewise.
+    MechanismState& st = joints.value;
+    const Eigen::Vector3d d1 = StrokeToAngleRates(kin_, st, c.length);
+    const double b1 = 1.0 / st.rocker_per_bucket, l1 = st.link_per_bucket * b1;
+    for (int i = 0; i < 2; ++i) {
+      c.accel[i] += (sample.joint_accel[i] - st.qdd[i]) / d1[i];
+      st.qdd[i] = sample.joint_accel[i];
     }
+    const double d_rocker = (sample.joint_accel[2] - st.qdd[2]) / b1;
+    st.rocker_dd += d_rocker;
+    st.link_dd += l1 * d_rocker;
+    st.qdd[2] = sample.joint_accel[2];
+    c.accel[2] += d_rocker / d1[2];
   }
   *s = joints.value;
   *cyl = c;

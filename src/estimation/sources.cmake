@@ -14,6 +14,7 @@ target_sources(tiplab PRIVATE
   estimation/sczmp_compensator.cpp
   estimation/sczmp_estimator.cpp
   estimation/stability_measures.cpp
+  estimation/stroke_jacobian.cpp
   estimation/stroke_kalman.cpp
   estimation/zmp_estimator.cpp
 )
