@@ -3,6 +3,10 @@
 #   common/      input errors, strict YAML, portable random numbers, CSV/JSON output, provenance
 #   model/       excavator model files: data, strict loader, physical checks
 #   kinematics/  cylinder <-> joint, bucket four-bar, forward kinematics, CoG (Eigen only)
+#   dynamics/    the Simbody ground truth: system, contact, cylinders, records, simulation
+#   estimation/  on-board estimators (CoG, ZMP, SCZMP, Kalman ZMP), filters, noise (no Simbody)
+#   sensors/     what the machine measures, sampled from a recorded ground truth
+#   experiments/ experiment files, sweeps, the case runner, metrics, reports
 #   cli/         the tiplab command-line program (thin)
 add_library(tiplab STATIC)
 target_include_directories(tiplab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,6 +17,22 @@ include(common/sources.cmake)
 include(model/sources.cmake)
 include(kinematics/sources.cmake)
 include(dynamics/sources.cmake)
+include(estimation/sources.cmake)
+include(sensors/sources.cmake)
+include(experiments/sources.cmake)
+
+# Provenance: the git revision is read at configure time; committing re-runs the configuration.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE TIPLAB_GIT_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TIPLAB_GIT_REVISION)
+  set(TIPLAB_GIT_REVISION unknown)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/.git/index)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/index)
+endif()
+target_compile_definitions(tiplab PUBLIC TIPLAB_GIT_REVISION="${TIPLAB_GIT_REVISION}"
+  TIPLAB_SIMBODY_VERSION="${Simbody_VERSION}")
 
 add_executable(tiplab_cli)
 include(cli/sources.cmake)

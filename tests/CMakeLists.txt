@@ -26,3 +26,19 @@ tiplab_add_test(dynamics_tests full
 tiplab_add_test(dynamics_unit_tests quick
   dynamics/hydraulic_cylinder_test.cpp
   dynamics/stroke_command_test.cpp)
+tiplab_add_test(estimation_filter_tests quick
+  estimation/noise_test.cpp
+  estimation/filters_test.cpp
+  estimation/differentiator_test.cpp)
+tiplab_add_test(estimation_tests quick
+  estimation/estimators_test.cpp
+  estimation/sczmp_test.cpp
+  estimation/stability_measures_test.cpp
+  estimation/determinism_test.cpp
+  estimation/accuracy_test.cpp
+  estimation/estimator_params_test.cpp
+  estimation/mass_kinematics_test.cpp
+  estimation/sample_stream.cpp)
+tiplab_add_test(estimation_alloc_tests quick
+  estimation/estimator_alloc_test.cpp
+  estimation/sample_stream.cpp)

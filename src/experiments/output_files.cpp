@@ -9,11 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "dynamics/simbody.h"
 
-#ifndef TIPLAB_GIT_REVISION
-#define TIPLAB_GIT_REVISION "unknown"
-#endif
 
 namespace tiplab {
 
@@ -54,7 +50,7 @@ void WriteProvenance(const ExperimentSpec& e, const std::string& out) {
   WriteFileAtomically(out + "/estimator_model.yaml", dump(e.estimator_model));
   nlohmann::ordered_json p;
   p["git_revision"] = TIPLAB_GIT_REVISION;
-  p["simbody"] = fmt::format("{}.{}", SimTK_SIMBODY_MAJOR_VERSION, SimTK_SIMBODY_MINOR_VERSION);
+  p["simbody"] = TIPLAB_SIMBODY_VERSION;
   p["yaml_cpp"] = "0.7";
   p["fmt"] = FMT_VERSION;
   p["compiler"] = __VERSION__;

@@ -1,0 +1,84 @@
+#include "estimation/error_scope.h"
+
+#include <algorithm>
+
+#include "estimation/point_mass_zmp.h"
+#include "estimation/stroke_jacobian.h"
+
+namespace tiplab {
+
+Eigen::Vector2d ScopeBox::clamp(const Eigen::Vector2d& v) const {
+  if (!bounded) return v;
+  return Eigen::Vector2d(std::clamp(v.x(), lo.x(), hi.x()), std::clamp(v.y(), lo.y(), hi.y()));
+}
+
+ScopeBox FixedErrorScope(double half_width) {
+  ScopeBox b;
+  b.bounded = true;
+  b.lo = Eigen::Vector2d::Constant(-half_width);
+  b.hi = Eigen::Vector2d::Constant(half_width);
+  return b;
+}
+
+ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematics& mk,
+                             const MechanismState& s, const MassMotion& at_s,
+                             const CylinderState& cyl, const Eigen::Vector3d& max_accel,
+                             bool rotational_inertia, const Eigen::Vector3d& g_U) {
+  // Sensitivities S_k: the motion at rest in this posture for a unit stroke acceleration of one
+  // cylinder (then a = J q'' exactly). dq/dL from the cylinder triangle; the bucket cylinder
+  // drives the rocker, which drives bucket and link through the four-bar's transmission.
+  MechanismState rest = s;
+  rest.qd.setZero();
+  rest.qdd.setZero();
+  rest.rocker_d = rest.rocker_dd = rest.link_d = rest.link_dd = 0;
+  std::array<ZmpSums, kNumCylinders> sens;  // linear parts of the ZMP sums per unit L''_k
+  MassMotion unit_motion;
+  const Eigen::Vector3d d1 = StrokeToAngleRates(kin, s, cyl.length);
+  for (int k = 0; k < kNumCylinders; ++k) {
+    MechanismState u = rest;
+    if (k < 2) {
+      u.qdd[k] = d1[k];
+    } else {
+      u.rocker_dd = d1[k];
+      u.qdd[2] = u.rocker_dd / rest.rocker_per_bucket;
+      u.link_dd = rest.link_per_bucket * u.qdd[2];
+    }
+    mk.motion(u, 0.0, 0.0, rotational_inertia, &unit_motion);
+    sens[k] = ZmpMomentSums(mk.masses(), unit_motion, Eigen::Vector3d::Zero());
+  }
+  // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
+  ZmpSums base = ZmpMomentSums(mk.masses(), at_s, g_U);
+  for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
+  const Eigen::Vector3d com = mk.centreOfMass();
+
+  // F_diff = (mx / fz, my / fz) - CoG at the 8 corners of the acceleration box.
+  ScopeBox box;
+  box.lo = Eigen::Vector2d::Constant(HUGE_VAL);
+  box.hi = Eigen::Vector2d::Constant(-HUGE_VAL);
+  for (int mask = 0; mask < 8; ++mask) {
+    ZmpSums corner = base;
+    for (int k = 0; k < kNumCylinders; ++k) {
+      corner += sens[k].scaled(((mask >> k) & 1 ? 1.0 : -1.0) * max_accel[k]);
+    }
+    if (!(corner.fz > 0)) return ScopeBox{};
+    const Eigen::Vector2d f_diff(corner.mx / corner.fz - com.x(), corner.my / corner.fz - com.y());
+    box.lo = box.lo.cwiseMin(f_diff);
+    box.hi = box.hi.cwiseMax(f_diff);
+  }
+  box.bounded = true;
+  return box;
+}
+
+ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,
+                             const SwingState& swing, const Eigen::Vector3d& max_accel,
+                             bool rotational_inertia, const Eigen::Vector3d& g_U) {
+  const auto s = kin.jointsFromCylinders(cyl);
+  if (!s.ok()) return ScopeBox{};
+  MassKinematics mk(kin);
+  mk.setPosture(s.value, swing.angle);
+  MassMotion at_s;
+  mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &at_s);
+  return KinematicErrorScope(kin, mk, s.value, at_s, cyl, max_accel, rotational_inertia, g_U);
+}
+
+}  // namespace tiplab

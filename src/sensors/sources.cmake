@@ -1,0 +1,3 @@
+target_sources(tiplab PRIVATE
+  sensors/sensor_model.cpp
+)
