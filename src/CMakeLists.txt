@@ -31,8 +31,9 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/.git/index)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/index)
 endif()
-target_compile_definitions(tiplab PUBLIC TIPLAB_GIT_REVISION="${TIPLAB_GIT_REVISION}"
-  TIPLAB_SIMBODY_VERSION="${Simbody_VERSION}")
+# Only this generated unit changes with the revision, so a commit rebuilds one file.
+configure_file(common/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
+target_sources(tiplab PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 
 add_executable(tiplab_cli)
 include(cli/sources.cmake)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "common/build_info.h"
 #include "common/input_error.h"
 #include "dynamics/simulate.h"
 #include "model/model_loader.h"
@@ -71,7 +72,7 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["first_front_liftoff"] = res.first_front_liftoff;
     meta["first_rear_liftoff"] = res.first_rear_liftoff;
     meta["tipover_time"] = res.tipover_time;
-    meta["git_revision"] = TIPLAB_GIT_REVISION;
+    meta["git_revision"] = GitRevision();
     std::ofstream(o->out + "/metadata.json") << meta.dump(2) << "\n";
     std::cout << "simulated " << res.stats.simulated_seconds << " s in " << res.stats.wall_seconds
               << " s wall (" << res.stats.steps_taken << " steps); " << res.records.size()

@@ -1,5 +1,7 @@
 #include "experiments/output_files.h"
 
+#include "common/build_info.h"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -49,8 +51,8 @@ void WriteProvenance(const ExperimentSpec& e, const std::string& out) {
   WriteFileAtomically(out + "/model.yaml", dump(e.model));
   WriteFileAtomically(out + "/estimator_model.yaml", dump(e.estimator_model));
   nlohmann::ordered_json p;
-  p["git_revision"] = TIPLAB_GIT_REVISION;
-  p["simbody"] = TIPLAB_SIMBODY_VERSION;
+  p["git_revision"] = GitRevision();
+  p["simbody"] = SimbodyVersion();
   p["yaml_cpp"] = "0.7";
   p["fmt"] = FMT_VERSION;
   p["compiler"] = __VERSION__;

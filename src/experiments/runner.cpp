@@ -219,7 +219,8 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
   const auto report = [&](std::size_t n) {
     if (!o.progress) return;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = n > 0 ? el / n * (todo.size() - n) : 0.0;
+    const double eta =
+        n > 0 ? el / static_cast<double>(n) * static_cast<double>(todo.size() - n) : 0.0;
     std::lock_guard<std::mutex> lock(print_mutex);
     if (tty) {
       const int width = 30;
