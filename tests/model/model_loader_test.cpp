@@ -1,20 +1,445 @@
 #include "model/model_loader.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <string>
+
+#include "kinematics/excavator_kinematics.h"
+#include "model/model_text.h"
 
 namespace tiplab {
 namespace {
 
-const std::string kModels = std::string(TIPLAB_SOURCE_DIR) + "/models/";
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+using tiplab::testing::DeleteLine;
+using tiplab::testing::FindLine;
+using tiplab::testing::InsertLineAfter;
+using tiplab::testing::LineAt;
+using tiplab::testing::ModelPath;
+using tiplab::testing::ReadTextFile;
+using tiplab::testing::ReplaceInLine;
+using tiplab::testing::ReplaceLine;
+
+// The name the edited text is parsed under; every message must start with it.
+const char* const kEdited = "edit.yaml";
+
+const std::string& PaperText() {
+  static const std::string text = ReadTextFile(ModelPath("paper_scale.yaml"));
+  return text;
+}
+
+// The message of the InputError that parsing `text` throws; a marker string otherwise, so that
+// a missing rejection or a wrong exception type fails the regex.
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseModel(text, kEdited);
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not an InputError: ") + e.what();
+  }
+  return "no error";
+}
+
+std::string EscapeRegex(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (std::string(".[]{}()*+?^$|\\").find(c) != std::string::npos) out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// "edit.yaml:<line>:<col>: <key>: <message>", the whole message matched.
+::testing::Matcher<std::string> At(int line, const std::string& key,
+                                   const std::string& message_regex) {
+  return MatchesRegex(EscapeRegex(kEdited) + ":" + std::to_string(line) + ":[0-9]+: " +
+                      EscapeRegex(key) + ": " + message_regex);
+}
+
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// Lines of often-edited keys of models/paper_scale.yaml.
+int BoomMassLine(const std::string& t) { return FindLine(t, {"bodies:", "  boom:", "    mass:"}); }
+int CylinderKeyLine(const std::string& t, const std::string& cyl, const std::string& key) {
+  return FindLine(t, {"cylinders:", "  " + cyl + ":", "    " + key + ":"});
+}
 
 TEST(ModelLoader, BundledModelsLoad) {
-  const ExcavatorModel paper = LoadModel(kModels + "paper_scale.yaml");
+  const ExcavatorModel paper = LoadModel(ModelPath("paper_scale.yaml"));
   // Table 2 masses: 9.11 + 16.94 + 7.07 + 1.69 + 0.19 kg, plus 2 x 0.02 kg of assumed linkage.
   EXPECT_NEAR(paper.totalMass(), 35.04, 1e-12);
-  const ExcavatorModel full = LoadModel(kModels + "full_size.yaml");
+  const ExcavatorModel full = LoadModel(ModelPath("full_size.yaml"));
   EXPECT_NEAR(full.boom.mass, 7226.51, 1e-12);
+}
+
+TEST(ModelLoader, UnmodifiedTextParsesUnderAnyName) {
+  // The baseline of every edit below: without the edit the text loads.
+  EXPECT_EQ(ErrorOf(PaperText()), "no error");
+}
+
+TEST(ModelLoader, RejectsUnknownKey) {
+  const int after = BoomMassLine(PaperText());
+  const std::string text = InsertLineAfter(PaperText(), after, "    colour: yellow");
+  EXPECT_THAT(ErrorOf(text), At(after + 1, "bodies.boom.colour", "unknown key .*"));
+}
+
+TEST(ModelLoader, RejectsUnknownTopLevelKey) {
+  const std::string text = PaperText() + "extras: 1\n";
+  const int line = FindLine(text, {"extras:"});
+  EXPECT_THAT(ErrorOf(text), At(line, "extras", "unknown key .*"));
+}
+
+TEST(ModelLoader, RejectsMissingKey) {
+  // Without its mass line, the boom's mapping starts at its com line: the message points there.
+  const std::string text = DeleteLine(PaperText(), BoomMassLine(PaperText()));
+  const int line = FindLine(text, {"bodies:", "  boom:", "    com:"});
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.boom.mass", "missing required key"));
+}
+
+TEST(ModelLoader, RejectsDuplicateKeyAtTheSecondOccurrence) {
+  const int first = BoomMassLine(PaperText());
+  const std::string text = InsertLineAfter(PaperText(), first, LineAt(PaperText(), first));
+  EXPECT_THAT(ErrorOf(text), At(first + 1, "bodies.boom.mass", "duplicate key"));
+}
+
+TEST(ModelLoader, RejectsWrongTypeText) {
+  const int line = BoomMassLine(PaperText());
+  const std::string text = ReplaceInLine(PaperText(), line, "7.07", "heavy");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.boom.mass", "expected a finite number.*'heavy'"));
+}
+
+TEST(ModelLoader, RejectsWrongTypeScalarForList) {
+  const int line = FindLine(PaperText(), {"bodies:", "  boom:", "    com:"});
+  const std::string text = ReplaceLine(PaperText(), line, "    com: 0.17");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.boom.com", "expected a list"));
+}
+
+TEST(ModelLoader, RejectsWrongTypeFractionalCount) {
+  const int line = FindLine(PaperText(), {"undercarriage:", "  contact_points_along:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "20", "2.5");
+  EXPECT_THAT(ErrorOf(text),
+              At(line, "undercarriage.contact_points_along", "expected an integer.*"));
+}
+
+TEST(ModelLoader, RejectsNan) {
+  const int line = BoomMassLine(PaperText());
+  const std::string text = ReplaceInLine(PaperText(), line, "7.07", ".nan");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.boom.mass", "expected a finite number.*"));
+}
+
+TEST(ModelLoader, RejectsInfInsideAList) {
+  const int line = FindLine(PaperText(), {"mechanism:", "  pins:", "    arm_pivot:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "0.388576", "-.inf");
+  EXPECT_THAT(ErrorOf(text), At(line, "mechanism.pins.arm_pivot[0]", "expected a finite number.*"));
+}
+
+TEST(ModelLoader, RejectsOverflowingNumber) {
+  const int line = FindLine(PaperText(), {"ground:", "  stiffness:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "2.1e7", "2.1e999");
+  EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "expected a finite number.*"));
+}
+
+TEST(ModelLoader, RejectsZeroMass) {
+  const int line = BoomMassLine(PaperText());
+  const std::string text = ReplaceInLine(PaperText(), line, "7.07", "0");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.boom.mass", "must be positive, got 0"));
+}
+
+TEST(ModelLoader, RejectsNegativeMass) {
+  const int line = FindLine(PaperText(), {"undercarriage:", "  body:", "    mass:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "9.11", "-9.11");
+  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.body.mass", "must be positive, got -9.11"));
+}
+
+TEST(ModelLoader, RejectsInertiaNotPositiveDefinite) {
+  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] = [1, 1, 1, 2, 0, 0] g m^2: principal moments -1, 1, 3.
+  const int line = FindLine(PaperText(), {"bodies:", "  arm:", "    inertia_box:"});
+  const std::string text =
+      ReplaceLine(PaperText(), line, "    inertia: [1.0e-3, 1.0e-3, 1.0e-3, 2.0e-3, 0.0, 0.0]");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.arm.inertia", "inertia is not positive definite.*"));
+}
+
+TEST(ModelLoader, RejectsInertiaViolatingTheTriangleInequality) {
+  // Principal moments 1, 1, 3 g m^2: 3 > 1 + 1.
+  const int line = FindLine(PaperText(), {"bodies:", "  arm:", "    inertia_box:"});
+  const std::string text =
+      ReplaceLine(PaperText(), line, "    inertia: [1.0e-3, 1.0e-3, 3.0e-3, 0.0, 0.0, 0.0]");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.arm.inertia", ".*triangle inequality.*"));
+}
+
+TEST(ModelLoader, AcceptsAValidInertiaMatrix) {
+  // The counterpart of the two rejections: a valid full matrix loads and is stored symmetric.
+  const int line = FindLine(PaperText(), {"bodies:", "  arm:", "    inertia_box:"});
+  const std::string text =
+      ReplaceLine(PaperText(), line, "    inertia: [2.0e-3, 3.0e-3, 4.0e-3, 1.0e-4, 2.0e-4, 3.0e-4]");
+  const ExcavatorModel m = ParseModel(text, kEdited);
+  EXPECT_EQ(m.arm.inertia_com(0, 1), 1.0e-4);
+  EXPECT_EQ(m.arm.inertia_com(2, 0), 2.0e-4);
+  EXPECT_EQ(m.arm.inertia_com(1, 2), 3.0e-4);
+  EXPECT_EQ(m.arm.inertia_com(2, 2), 4.0e-3);
+}
+
+TEST(ModelLoader, RejectsBothInertiaForms) {
+  const int line = FindLine(PaperText(), {"bodies:", "  arm:", "    inertia_box:"});
+  const std::string text =
+      InsertLineAfter(PaperText(), line, "    inertia: [2.0e-3, 3.0e-3, 4.0e-3, 0.0, 0.0, 0.0]");
+  const int map_line = FindLine(text, {"bodies:", "  arm:", "    mass:"});
+  EXPECT_THAT(ErrorOf(text), At(map_line, "bodies.arm", "give exactly one of .*"));
+}
+
+TEST(ModelLoader, RejectsStrokeMinEqualToMax) {
+  const int min_line = CylinderKeyLine(PaperText(), "arm", "length_min");
+  const int max_line = CylinderKeyLine(PaperText(), "arm", "length_max");
+  ASSERT_EQ(max_line, min_line + 1);
+  const std::string text = ReplaceInLine(PaperText(), max_line, "0.263055", "0.194547");
+  EXPECT_THAT(ErrorOf(text), At(max_line, "cylinders.arm.length_max", "must exceed length_min.*"));
+}
+
+TEST(ModelLoader, RejectsStrokeMinAboveMax) {
+  const int min_line = CylinderKeyLine(PaperText(), "boom", "length_min");
+  const int max_line = CylinderKeyLine(PaperText(), "boom", "length_max");
+  std::string text = ReplaceInLine(PaperText(), min_line, "0.153612", "0.230418");
+  text = ReplaceInLine(text, max_line, "0.230418", "0.153612");
+  EXPECT_THAT(ErrorOf(text), At(max_line, "cylinders.boom.length_max", "must exceed length_min.*"));
+}
+
+TEST(ModelLoader, RejectsCoincidentPins) {
+  // D1 moved onto C4: a connecting crank of zero length. Named at the later pin of the table.
+  const int line = FindLine(PaperText(), {"mechanism:", "  pins:", "    link_bucket:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "[0.507953, 0.127729]",
+                                         "[0.475614, 0.103931]");
+  EXPECT_THAT(ErrorOf(text),
+              At(line, "mechanism.pins.link_bucket", "coincides with pin bucket_pivot"));
+}
+
+TEST(ModelLoader, RejectsStrokeLongerThanTheTriangleAllows) {
+  // length_max beyond |A1 A2| + |A1 B1|: the law of cosines has no solution there.
+  const ExcavatorKinematics kin(ParseModel(PaperText(), kEdited));
+  const double too_long = 1.05 * kin.cylinderJoint(CylinderId::kBoom).closureMax();
+  const int line = CylinderKeyLine(PaperText(), "boom", "length_max");
+  const std::string text = ReplaceInLine(PaperText(), line, "0.230418", Num(too_long));
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.boom.length_max",
+                                ".*cannot close the cylinder triangle \\(law of cosines.*"));
+}
+
+TEST(ModelLoader, RejectsStrokeShorterThanTheTriangleAllows) {
+  const ExcavatorKinematics kin(ParseModel(PaperText(), kEdited));
+  const double too_short = 0.95 * kin.cylinderJoint(CylinderId::kArm).closureMin();
+  const int line = CylinderKeyLine(PaperText(), "arm", "length_min");
+  const std::string text = ReplaceInLine(PaperText(), line, "0.194547", Num(too_short));
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.arm.length_min",
+                                ".*cannot close the cylinder triangle \\(law of cosines.*"));
+}
+
+// The first bucket-cylinder length beyond the model's stroke at which the bucket four-bar no
+// longer closes although the cylinder triangle still does; 0 if there is none on that side.
+double FirstFourBarFailure(const ExcavatorKinematics& kin, double from, double to) {
+  const CylinderJoint& j = kin.cylinderJoint(CylinderId::kBucket);
+  constexpr int kSteps = 4000;
+  for (int i = 1; i < kSteps; ++i) {
+    const double len = from + (to - from) * i / kSteps;
+    const auto a = j.angleAt(len);
+    if (!a.ok()) return 0.0;  // the triangle fails first: not a four-bar case
+    if (!kin.linkage().fromRocker(a.value.angle).ok()) return len;
+  }
+  return 0.0;
+}
+
+TEST(ModelLoader, RejectsBucketStrokeOverWhichTheFourBarCannotClose) {
+  const ExcavatorModel m = ParseModel(PaperText(), kEdited);
+  const ExcavatorKinematics kin(m);
+  const CylinderParams& c = m.cylinder(CylinderId::kBucket);
+  const CylinderJoint& j = kin.cylinderJoint(CylinderId::kBucket);
+  // Search both ends of the stroke for a length where only the four-bar fails.
+  const double longer = FirstFourBarFailure(kin, c.length_max, j.closureMax());
+  const double shorter = FirstFourBarFailure(kin, c.length_min, j.closureMin());
+  ASSERT_TRUE(longer > 0 || shorter > 0) << "no length at which only the four-bar fails";
+  const bool use_max = longer > 0;
+  const std::string key = use_max ? "length_max" : "length_min";
+  const int line = CylinderKeyLine(PaperText(), "bucket", key);
+  const std::string text = ReplaceInLine(PaperText(), line, use_max ? "0.133226" : "0.087286",
+                                         Num(use_max ? longer : shorter));
+  EXPECT_THAT(ErrorOf(text),
+              At(line, "cylinders.bucket." + key, ".*bucket four-bar (cannot close|at a toggle).*"));
+}
+
+TEST(ModelLoader, RejectsStrokeThatExcludesTheReferencePose) {
+  // The reference pose's boom cylinder length is about 0.1906 m; a stroke of 0.20-0.23 m misses it.
+  const int line = CylinderKeyLine(PaperText(), "boom", "length_min");
+  const std::string text = ReplaceInLine(PaperText(), line, "0.153612", "0.200000");
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.boom.length_min",
+                                "the reference pose's pin-to-pin length .* lies outside .*"));
+}
+
+TEST(ModelLoader, RejectsRodNotThinnerThanBore) {
+  const int line = CylinderKeyLine(PaperText(), "arm", "rod_diameter");
+  const std::string text = ReplaceInLine(PaperText(), line, "0.010", "0.020");
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.arm.rod_diameter", "must be smaller than the bore.*"));
+}
+
+TEST(ModelLoader, RejectsCushionsLongerThanTheStroke) {
+  const int line = CylinderKeyLine(PaperText(), "bucket", "cushion");
+  const std::string text = ReplaceInLine(PaperText(), line, "length: 0.003", "length: 0.030");
+  EXPECT_THAT(ErrorOf(text),
+              At(line, "cylinders.bucket.cushion.length", "two cushions must fit into the stroke.*"));
+}
+
+TEST(ModelLoader, RejectsZeroGroundStiffness) {
+  const int line = FindLine(PaperText(), {"ground:", "  stiffness:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "2.1e7", "0.0");
+  EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "must be positive, got 0.0"));
+}
+
+TEST(ModelLoader, RejectsNegativeStiffnessInAFlowMap) {
+  const int line = CylinderKeyLine(PaperText(), "boom", "cushion");
+  const std::string text = ReplaceInLine(PaperText(), line, "stiffness: 5.0e6", "stiffness: -5.0e6");
+  EXPECT_THAT(ErrorOf(text),
+              At(line, "cylinders.boom.cushion.stiffness", "must be positive, got -5.0e6"));
+}
+
+TEST(ModelLoader, RejectsZeroServoStiffness) {
+  const int line = CylinderKeyLine(PaperText(), "arm", "servo");
+  const std::string text = ReplaceInLine(PaperText(), line, "stiffness: 4.0e5", "stiffness: 0");
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.arm.servo.stiffness", "must be positive, got 0"));
+}
+
+TEST(ModelLoader, RejectsZeroLength) {
+  const int line = FindLine(PaperText(), {"undercarriage:", "  track_length:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "0.200", "0");
+  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.track_length", "must be positive, got 0"));
+}
+
+TEST(ModelLoader, RejectsNegativeCylinderLength) {
+  const int line = CylinderKeyLine(PaperText(), "bucket", "length_min");
+  const std::string text = ReplaceInLine(PaperText(), line, "0.087286", "-0.087286");
+  EXPECT_THAT(ErrorOf(text),
+              At(line, "cylinders.bucket.length_min", "must be positive, got -0.087286"));
+}
+
+TEST(ModelLoader, RejectsNonPositiveBoxDimension) {
+  const int line = FindLine(PaperText(), {"bodies:", "  bucket:", "    inertia_box:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "0.06,", "0.0,");
+  EXPECT_THAT(ErrorOf(text), At(line, "bodies.bucket.inertia_box", "box dimensions must be positive"));
+}
+
+TEST(ModelLoader, RejectsOverlappingTracks) {
+  const int line = FindLine(PaperText(), {"undercarriage:", "  shoe_width:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "0.040", "0.160");
+  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.shoe_width", "must be smaller than the gauge.*"));
+}
+
+TEST(ModelLoader, RejectsTankPressureAboveSupply) {
+  const int line = FindLine(PaperText(), {"hydraulics:", "  tank_pressure:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "1.0e5", "8.0e6");
+  EXPECT_THAT(ErrorOf(text), At(line, "hydraulics.tank_pressure", "must be below the supply pressure"));
+}
+
+TEST(ModelLoader, RejectsReliefBelowSupply) {
+  const int line = FindLine(PaperText(), {"hydraulics:", "  relief_pressure:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "9.0e6", "6.0e6");
+  EXPECT_THAT(ErrorOf(text), At(line, "hydraulics.relief_pressure", "must exceed the supply.*"));
+}
+
+TEST(ModelLoader, RejectsGroundExponentOutOfRange) {
+  const int line = FindLine(PaperText(), {"ground:", "  exponent:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "1.0", "0.5");
+  EXPECT_THAT(ErrorOf(text), At(line, "ground.exponent", "must lie in \\[1, 3\\], got 0.5"));
+}
+
+TEST(ModelLoader, RejectsWrongKind) {
+  const int line = FindLine(PaperText(), {"kind:"});
+  const std::string text = ReplaceLine(PaperText(), line, "kind: experiment");
+  EXPECT_THAT(ErrorOf(text), At(line, "kind", "unknown value 'experiment'.*"));
+}
+
+TEST(ModelLoader, RejectsEmptyName) {
+  const int line = FindLine(PaperText(), {"name:"});
+  const std::string text = ReplaceLine(PaperText(), line, "name: ''");
+  EXPECT_THAT(ErrorOf(text), At(line, "name", "must not be empty"));
+}
+
+TEST(ModelLoader, SyntaxErrorNamesFileAndLine) {
+  // An unclosed flow sequence: yaml-cpp reports the error at or after the opening line.
+  const int line = FindLine(PaperText(), {"mechanism:", "  pins:", "    arm_pivot:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "0.209199]", "0.209199");
+  EXPECT_THAT(ErrorOf(text), MatchesRegex("edit\\.yaml:[0-9]+:[0-9]+: YAML syntax error: .*"));
+}
+
+TEST(ModelLoader, MissingFileIsAnInputError) {
+  EXPECT_THROW(LoadModel(ModelPath("no_such_model.yaml")), InputError);
+}
+
+// ---- tiplab check: exit codes of the built program --------------------------------------------
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+RunResult RunTiplab(const std::string& args) {
+  const std::string cmd = std::string(TIPLAB_BINARY_DIR) + "/tiplab " + args + " 2>&1";
+  RunResult r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+TEST(TiplabCheck, ValidModelsExitZero) {
+  const RunResult r = RunTiplab("check " + ModelPath("paper_scale.yaml") + " " +
+                                ModelPath("full_size.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("model 'paper_scale'"));
+  EXPECT_THAT(r.output, HasSubstr("model 'full_size'"));
+}
+
+TEST(TiplabCheck, InvalidModelExitsTwoAndNamesTheLine) {
+  const int line = BoomMassLine(PaperText());
+  const std::string path =
+      WriteTemp("tiplab_check_bad.yaml", ReplaceInLine(PaperText(), line, "7.07", "-1"));
+  const RunResult r = RunTiplab("check " + path);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("error: " + path + ":" + std::to_string(line) + ":"));
+  EXPECT_THAT(r.output, HasSubstr("bodies.boom.mass: must be positive"));
+}
+
+TEST(TiplabCheck, OneInvalidFileAmongValidOnesExitsTwo) {
+  const std::string path = WriteTemp("tiplab_check_dup.yaml", PaperText() + "ground: {}\n");
+  const RunResult r = RunTiplab("check " + ModelPath("full_size.yaml") + " " + path);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("ground: duplicate key"));
+}
+
+TEST(TiplabCheck, MissingFileExitsTwo) {
+  const RunResult r = RunTiplab("check " + ModelPath("no_such_model.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cannot open file"));
+}
+
+TEST(TiplabCheck, MissingArgumentExitsTwo) {
+  const RunResult r = RunTiplab("check");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
 }  // namespace
