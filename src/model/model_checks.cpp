@@ -119,6 +119,31 @@ void CheckLinkageOverStroke(const ExcavatorModel& m, const ExcavatorKinematics& 
   }
 }
 
+// Finite inputs can still overflow (a mass centre at 1e308 m): every body's mass moment
+// m p about U's origin at the reference pose, and their sum, must be finite, or the centre of
+// mass and everything built on it would be Inf or NaN.
+void CheckMassMomentsFinite(const ExcavatorModel& m, const ExcavatorKinematics& kin) {
+  const auto ref = kin.completeLinkage(MechanismState{});
+  if (!ref.ok()) Fail(m, "mechanism.pins", "the reference pose does not close: " + ref.reason);
+  const BodyMotions bodies = kin.bodyMotions(ref.value, SwingState{});
+  const char* const keys[kNumBodies] = {"undercarriage.body.com", "bodies.upper_structure.com",
+                                        "bodies.boom.com",        "bodies.arm.com",
+                                        "bodies.bucket.com",      "bodies.rocker.com",
+                                        "bodies.link.com"};
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kNumBodies; ++i) {
+    const Eigen::Vector3d moment = kin.masses()[i] * bodies[i].p;
+    if (!moment.allFinite()) {
+      Fail(m, keys[i], "mass times mass-centre position in U overflows (the mass centre, the "
+                       "mass or the swing axis position is far too large)");
+    }
+    sum += moment;
+  }
+  if (!sum.allFinite() || !std::isfinite(m.totalMass())) {
+    Fail(m, "bodies", "the machine's total mass or mass moment overflows");
+  }
+}
+
 }  // namespace
 
 void ValidateModel(const ExcavatorModel& m) {
@@ -143,6 +168,7 @@ void ValidateModel(const ExcavatorModel& m) {
   const ExcavatorKinematics kin(m);
   for (int i = 0; i < kNumCylinders; ++i) CheckCylinder(m, kin, static_cast<CylinderId>(i));
   CheckLinkageOverStroke(m, kin);
+  CheckMassMomentsFinite(m, kin);
 }
 
 }  // namespace tiplab

@@ -150,6 +150,13 @@ TEST(ModelLoader, RejectsOverflowingNumber) {
   EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "expected a finite number.*"));
 }
 
+TEST(ModelLoader, RejectsAFiniteMassCentreWhoseMassMomentOverflows) {
+  // 1e308 is finite, but 9.11 kg x 1e308 m is not: the centre of mass would be Inf.
+  const int line = FindLine(PaperText(), {"undercarriage:", "  body:", "    com:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "[0.021,", "[1e308,");
+  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.body.com", "mass times mass-centre .*overflows.*"));
+}
+
 TEST(ModelLoader, RejectsZeroMass) {
   const int line = BoomMassLine(PaperText());
   const std::string text = ReplaceInLine(PaperText(), line, "7.07", "0");
