@@ -21,3 +21,5 @@ tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp)
 # The loader tests run the built `tiplab check`.
 add_dependencies(model_tests tiplab_cli)
+tiplab_add_test(model_fuzz_tests quick
+  model/model_fuzz_test.cpp)

@@ -1,0 +1,232 @@
+// Fuzz-style robustness of the model loader: deterministic, seeded mutations of both bundled
+// model files. Every mutated text must either load or be rejected with tiplab::InputError; any
+// other exception fails the test, and a crash fails the whole test program.
+//
+// Random numbers: std::mt19937_64 raw output only (fixed by the standard, unlike the
+// std::*_distribution classes), seeded per case with splitmix64(base seed + case index), so a
+// failing case can be rerun alone from the index printed in the message.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kinematics/excavator_kinematics.h"
+#include "model/model_loader.h"
+#include "model/model_text.h"
+
+namespace tiplab {
+namespace {
+
+using tiplab::testing::JoinLines;
+using tiplab::testing::ModelPath;
+using tiplab::testing::ReadTextFile;
+using tiplab::testing::SplitLines;
+
+constexpr std::uint64_t kBaseSeed = 0x7469706c6162ULL;  // "tiplab"
+// Cases per model file: 2 x 1500 runs in about a second on the project's 2-core machine.
+constexpr int kCasesPerModel = 1500;
+// Whole-test time budget (the brief's "under ~10 s"), measured, so that a slow loader shows.
+constexpr double kTimeBudgetSeconds = 10.0;
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// A uniform index in [0, n) from the raw 64-bit output (modulo bias below 1e-15 for small n).
+std::size_t Pick(std::mt19937_64& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+
+// Start and length of every number token in the text (digits with an optional sign, point and
+// exponent, not part of a word), comments included.
+std::vector<std::pair<std::size_t, std::size_t>> NumberTokens(const std::string& t) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  const auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::size_t i = 0;
+  while (i < t.size()) {
+    const bool starts = std::isdigit(static_cast<unsigned char>(t[i])) ||
+                        ((t[i] == '-' || t[i] == '.') && i + 1 < t.size() &&
+                         std::isdigit(static_cast<unsigned char>(t[i + 1])));
+    if (starts && (i == 0 || !is_word(t[i - 1]))) {
+      std::size_t j = i + 1;
+      while (j < t.size() && std::string("0123456789.eE+-").find(t[j]) != std::string::npos) ++j;
+      out.emplace_back(i, j - i);
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+enum class Mutation {
+  kDeleteLine, kDuplicateLine, kReplaceNumber, kSwapLines, kTruncate, kInsertBytes,
+  kChangeIndent, kCount
+};
+constexpr int kNumMutations = static_cast<int>(Mutation::kCount);
+const char* MutationName(Mutation m) {
+  switch (m) {
+    case Mutation::kDeleteLine: return "delete line";
+    case Mutation::kDuplicateLine: return "duplicate line";
+    case Mutation::kReplaceNumber: return "replace number";
+    case Mutation::kSwapLines: return "swap lines";
+    case Mutation::kTruncate: return "truncate";
+    case Mutation::kInsertBytes: return "insert bytes";
+    case Mutation::kChangeIndent: return "change indentation";
+    case Mutation::kCount: break;
+  }
+  return "?";
+}
+
+// Applies one mutation; `what` describes it for the failure message.
+std::string Mutate(const std::string& text, Mutation kind, std::mt19937_64& rng, std::string* what) {
+  std::vector<std::string> lines = SplitLines(text);
+  const std::size_t n = lines.size();
+  switch (kind) {
+    case Mutation::kDeleteLine: {
+      const std::size_t i = Pick(rng, n);
+      *what = "delete line " + std::to_string(i + 1);
+      lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(i));
+      return JoinLines(lines);
+    }
+    case Mutation::kDuplicateLine: {
+      const std::size_t i = Pick(rng, n);
+      *what = "duplicate line " + std::to_string(i + 1);
+      lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(i), lines[i]);
+      return JoinLines(lines);
+    }
+    case Mutation::kReplaceNumber: {
+      static const std::array<const char*, 12> kReplacements = {
+          ".nan", ".inf", "-.inf", "-1", "0", "1e308", "-1e308", "1e-320", "garbage", "1..2",
+          "0x1p3", "[1, 2]"};
+      const auto tokens = NumberTokens(text);
+      const auto tok = tokens[Pick(rng, tokens.size())];
+      const std::string by = kReplacements[Pick(rng, kReplacements.size())];
+      *what = "replace '" + text.substr(tok.first, tok.second) + "' at offset " +
+              std::to_string(tok.first) + " by '" + by + "'";
+      std::string out = text;
+      out.replace(tok.first, tok.second, by);
+      return out;
+    }
+    case Mutation::kSwapLines: {
+      const std::size_t i = Pick(rng, n), j = Pick(rng, n);
+      *what = "swap lines " + std::to_string(i + 1) + " and " + std::to_string(j + 1);
+      std::swap(lines[i], lines[j]);
+      return JoinLines(lines);
+    }
+    case Mutation::kTruncate: {
+      const std::size_t at = Pick(rng, text.size() + 1);
+      *what = "truncate at byte " + std::to_string(at);
+      return text.substr(0, at);
+    }
+    case Mutation::kInsertBytes: {
+      const std::size_t at = Pick(rng, text.size() + 1);
+      const std::size_t count = 1 + Pick(rng, 8);
+      std::string bytes;
+      for (std::size_t k = 0; k < count; ++k) bytes += static_cast<char>(rng() & 0xff);
+      *what = "insert " + std::to_string(count) + " random bytes at byte " + std::to_string(at);
+      std::string out = text;
+      out.insert(at, bytes);
+      return out;
+    }
+    case Mutation::kChangeIndent: {
+      const std::size_t i = Pick(rng, n);
+      std::string& l = lines[i];
+      const std::size_t indent = l.find_first_not_of(' ');
+      const std::size_t was = indent == std::string::npos ? l.size() : indent;
+      // New indentation 0..8 spaces, or a tab (which YAML forbids for indentation).
+      const std::size_t choice = Pick(rng, 10);
+      const std::string by = choice == 9 ? std::string("\t") : std::string(choice, ' ');
+      *what = "indent line " + std::to_string(i + 1) + " by " +
+              (choice == 9 ? std::string("a tab") : std::to_string(choice) + " spaces");
+      l = by + l.substr(was);
+      return JoinLines(lines);
+    }
+    case Mutation::kCount: break;
+  }
+  return text;
+}
+
+struct Tally {
+  int loaded = 0, rejected = 0;
+};
+
+void FuzzModel(const std::string& file, std::uint64_t seed_offset, std::array<Tally, kNumMutations>* tally) {
+  const std::string text = ReadTextFile(ModelPath(file));
+  for (int c = 0; c < kCasesPerModel; ++c) {
+    const std::uint64_t seed = SplitMix64(kBaseSeed + seed_offset + static_cast<std::uint64_t>(c));
+    std::mt19937_64 rng(seed);
+    const auto kind = static_cast<Mutation>(c % kNumMutations);
+    std::string what;
+    const std::string mutated = Mutate(text, kind, rng, &what);
+    const std::string where = file + " case " + std::to_string(c) + " (" + what + ")";
+    try {
+      const ExcavatorModel m = ParseModel(mutated, "fuzz.yaml");
+      // A model that loads must be usable: its reference pose computes, without NaN.
+      const ExcavatorKinematics kin(m);
+      const auto ref = kin.completeLinkage(MechanismState{});
+      ASSERT_TRUE(ref.ok()) << where << ": " << ref.reason;
+      const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
+      ASSERT_TRUE(cog.allFinite()) << where << ": centre of mass " << cog.transpose();
+      ++(*tally)[static_cast<int>(kind)].loaded;
+    } catch (const InputError& e) {
+      // The message must name the file it came from.
+      ASSERT_EQ(std::string(e.what()).rfind("fuzz.yaml", 0), 0u) << where << ": " << e.what();
+      ++(*tally)[static_cast<int>(kind)].rejected;
+    } catch (const std::exception& e) {
+      FAIL() << where << ": threw a non-InputError: " << e.what();
+    } catch (...) {
+      FAIL() << where << ": threw a non-standard exception";
+    }
+  }
+}
+
+TEST(ModelFuzz, EveryMutationLoadsOrIsAnInputError) {
+  const auto start = std::chrono::steady_clock::now();
+  std::array<Tally, kNumMutations> tally{};
+  FuzzModel("paper_scale.yaml", 0, &tally);
+  FuzzModel("full_size.yaml", 1000003, &tally);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int loaded = 0, rejected = 0;
+  for (int k = 0; k < kNumMutations; ++k) {
+    std::printf("  %-20s loaded %4d  rejected %4d\n", MutationName(static_cast<Mutation>(k)),
+                tally[k].loaded, tally[k].rejected);
+    loaded += tally[k].loaded;
+    rejected += tally[k].rejected;
+  }
+  std::printf("  %d cases in %.2f s\n", loaded + rejected, seconds);
+  EXPECT_EQ(loaded + rejected, 2 * kCasesPerModel);
+  // The mutations must exercise both outcomes: all-rejected would mean the base text is broken,
+  // all-loaded that the mutations miss the file's content.
+  EXPECT_GT(loaded, 0);
+  EXPECT_GT(rejected, loaded);
+  EXPECT_LT(seconds, kTimeBudgetSeconds);
+}
+
+// The same seed gives the same mutated text (the mutations use raw mt19937_64 output only).
+TEST(ModelFuzz, MutationsAreDeterministic) {
+  const std::string text = ReadTextFile(ModelPath("paper_scale.yaml"));
+  for (int k = 0; k < kNumMutations; ++k) {
+    std::mt19937_64 a(SplitMix64(kBaseSeed + 7)), b(SplitMix64(kBaseSeed + 7));
+    std::string wa, wb;
+    EXPECT_EQ(Mutate(text, static_cast<Mutation>(k), a, &wa),
+              Mutate(text, static_cast<Mutation>(k), b, &wb));
+    EXPECT_EQ(wa, wb);
+  }
+  // The 10000th raw output of a default-seeded mt19937_64 is fixed by the standard ([rand.predef]).
+  std::mt19937_64 standard;
+  standard.discard(9999);
+  EXPECT_EQ(standard(), 9981545732273789042ULL);
+}
+
+}  // namespace
+}  // namespace tiplab
