@@ -1,5 +1,7 @@
 #include "kinematics/excavator_kinematics.h"
 
+#include <cmath>
+
 namespace tiplab {
 namespace {
 
@@ -106,6 +108,13 @@ KinResult<MechanismState> ExcavatorKinematics::jointsFromCylinders(const Cylinde
   const auto pose = linkage_.fromRocker(s.rocker);
   if (!pose.ok()) return KinResult<MechanismState>::Fail(pose.status, "bucket: " + pose.reason);
   const LinkagePose& p = pose.value;
+  // With the rocker and the connecting link in line the bucket stands still for a moving rocker
+  // (d bucket / d rocker = 0): the rocker is then no function of the bucket angle, and the
+  // rocker-per-bucket ratio below is unbounded. Same 1e-9 bound as CylinderJoint's collinearity.
+  if (!(std::abs(p.bucket_d1) > 1e-9)) {
+    return KinResult<MechanismState>::Fail(
+        KinStatus::kSingular, "bucket: bucket four-bar at a toggle (rocker and connecting link in line)");
+  }
   s.q[2] = p.bucket;
   s.qd[2] = p.bucket_d1 * s.rocker_d;
   s.qdd[2] = p.bucket_d1 * s.rocker_dd + p.bucket_d2 * s.rocker_d * s.rocker_d;
