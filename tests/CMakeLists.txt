@@ -18,7 +18,9 @@ tiplab_add_test(common_tests quick
 tiplab_add_test(model_tests quick
   model/model_loader_test.cpp)
 tiplab_add_test(kinematics_tests quick
-  kinematics/cylinder_joint_test.cpp)
+  kinematics/cylinder_joint_test.cpp
+  kinematics/bucket_linkage_test.cpp
+  kinematics/excavator_kinematics_test.cpp)
 # The loader tests run the built `tiplab check`.
 add_dependencies(model_tests tiplab_cli)
 tiplab_add_test(model_fuzz_tests quick
