@@ -101,20 +101,29 @@ void CheckCylinder(const ExcavatorModel& m, const ExcavatorKinematics& kin, Cyli
   }
 }
 
-// The bucket four-bar must close, off its toggle, for every rocker angle that the bucket
+// The bucket four-bar must close, off its toggles, for every rocker angle that the bucket
 // cylinder's stroke produces. Sampled densely (the rocker angle is monotone in the length).
+// Off the link-crank toggle means fromRocker succeeds; off the rocker-link toggle means the
+// bucket angle keeps turning one way (d bucket / d rocker keeps its sign and stays away from 0),
+// else the bucket angle would not determine the rocker and the cylinder length.
 void CheckLinkageOverStroke(const ExcavatorModel& m, const ExcavatorKinematics& kin) {
   const CylinderParams& c = m.cylinder(CylinderId::kBucket);
   constexpr int kSamples = 2001;
+  double first_d1 = 0;
   for (int i = 0; i < kSamples; ++i) {
     const double len = c.length_min + (c.length_max - c.length_min) * i / (kSamples - 1.0);
+    const bool upper = len > 0.5 * (c.length_min + c.length_max);
+    const std::string key = std::string("cylinders.bucket.") + (upper ? "length_max" : "length_min");
     const auto a = kin.cylinderJoint(CylinderId::kBucket).angleAt(len);
     const auto pose = a.ok() ? kin.linkage().fromRocker(a.value.angle)
                              : KinResult<LinkagePose>::Fail(a.status, a.reason);
-    if (!pose.ok()) {
-      const bool upper = len > 0.5 * (c.length_min + c.length_max);
-      Fail(m, std::string("cylinders.bucket.") + (upper ? "length_max" : "length_min"),
-           "at a bucket cylinder length of " + Num(len) + " m the " + pose.reason);
+    if (!pose.ok()) Fail(m, key, "at a bucket cylinder length of " + Num(len) + " m the " + pose.reason);
+    const double d1 = pose.value.bucket_d1;
+    if (i == 0) first_d1 = d1;
+    if (!(std::abs(d1) > 1e-9) || (d1 > 0) != (first_d1 > 0)) {
+      Fail(m, key, "at a bucket cylinder length of " + Num(len) + " m the rocker and the "
+                   "connecting link are in line (a toggle of the bucket four-bar): the bucket "
+                   "angle turns back and no longer determines the cylinder length");
     }
   }
 }
