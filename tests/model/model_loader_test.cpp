@@ -249,18 +249,34 @@ TEST(ModelLoader, RejectsStrokeShorterThanTheTriangleAllows) {
                                 ".*cannot close the cylinder triangle \\(law of cosines.*"));
 }
 
-// The first bucket-cylinder length beyond the model's stroke at which the bucket four-bar no
-// longer closes although the cylinder triangle still does; 0 if there is none on that side.
-double FirstFourBarFailure(const ExcavatorKinematics& kin, double from, double to) {
+// Bucket-cylinder lengths from `from` towards `to` (beyond the model's stroke) in 4000 steps:
+// the first at which the cylinder triangle still closes but the bucket four-bar does not (link
+// and crank cannot meet), or at which the rocker and link pass their toggle (d bucket / d rocker
+// changes sign); 0 if the triangle fails first or nothing happens on that side.
+struct FourBarEvents {
+  double cannot_close = 0;
+  double rocker_link_toggle = 0;
+};
+FourBarEvents FindFourBarEvents(const ExcavatorKinematics& kin, double from, double to) {
   const CylinderJoint& j = kin.cylinderJoint(CylinderId::kBucket);
+  const double d1_ref = kin.linkage().fromRocker(0.0).value.bucket_d1;
+  FourBarEvents out;
   constexpr int kSteps = 4000;
   for (int i = 1; i < kSteps; ++i) {
     const double len = from + (to - from) * i / kSteps;
     const auto a = j.angleAt(len);
-    if (!a.ok()) return 0.0;  // the triangle fails first: not a four-bar case
-    if (!kin.linkage().fromRocker(a.value.angle).ok()) return len;
+    if (!a.ok()) break;  // the triangle fails first: not a four-bar case
+    const auto pose = kin.linkage().fromRocker(a.value.angle);
+    if (!pose.ok()) {
+      out.cannot_close = len;
+      break;
+    }
+    if (out.rocker_link_toggle == 0 && pose.value.bucket_d1 * d1_ref <= 0) {
+      // One more step, so that the check's own samples are past the sign change.
+      out.rocker_link_toggle = from + (to - from) * (i + 1) / kSteps;
+    }
   }
-  return 0.0;
+  return out;
 }
 
 TEST(ModelLoader, RejectsBucketStrokeOverWhichTheFourBarCannotClose) {
@@ -268,17 +284,32 @@ TEST(ModelLoader, RejectsBucketStrokeOverWhichTheFourBarCannotClose) {
   const ExcavatorKinematics kin(m);
   const CylinderParams& c = m.cylinder(CylinderId::kBucket);
   const CylinderJoint& j = kin.cylinderJoint(CylinderId::kBucket);
-  // Search both ends of the stroke for a length where only the four-bar fails.
-  const double longer = FirstFourBarFailure(kin, c.length_max, j.closureMax());
-  const double shorter = FirstFourBarFailure(kin, c.length_min, j.closureMin());
-  ASSERT_TRUE(longer > 0 || shorter > 0) << "no length at which only the four-bar fails";
-  const bool use_max = longer > 0;
-  const std::string key = use_max ? "length_max" : "length_min";
-  const int line = CylinderKeyLine(PaperText(), "bucket", key);
-  const std::string text = ReplaceInLine(PaperText(), line, use_max ? "0.133226" : "0.087286",
-                                         Num(use_max ? longer : shorter));
-  EXPECT_THAT(ErrorOf(text),
-              At(line, "cylinders.bucket." + key, ".*bucket four-bar (cannot close|at a toggle).*"));
+  // Retracting the paper model's bucket cylinder: the four-bar opens before the triangle does.
+  const FourBarEvents shorter = FindFourBarEvents(kin, c.length_min, j.closureMin());
+  ASSERT_GT(shorter.cannot_close, 0) << "no length at which only the four-bar fails";
+  ASSERT_EQ(shorter.rocker_link_toggle, 0);
+  const int line = CylinderKeyLine(PaperText(), "bucket", "length_min");
+  const std::string text =
+      ReplaceInLine(PaperText(), line, "0.087286", Num(shorter.cannot_close));
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.bucket.length_min",
+                                "at a bucket cylinder length of .* m the bucket four-bar "
+                                "(cannot close|at a toggle).*"));
+}
+
+TEST(ModelLoader, RejectsBucketStrokeThroughTheRockerLinkToggle) {
+  // Extending the paper model's bucket cylinder: the rocker and the connecting link come into
+  // line (about 0.1391 m) before the four-bar opens; past it the bucket angle turns back.
+  const ExcavatorModel m = ParseModel(PaperText(), kEdited);
+  const ExcavatorKinematics kin(m);
+  const CylinderParams& c = m.cylinder(CylinderId::kBucket);
+  const FourBarEvents longer =
+      FindFourBarEvents(kin, c.length_max, kin.cylinderJoint(CylinderId::kBucket).closureMax());
+  ASSERT_GT(longer.rocker_link_toggle, 0) << "no rocker-link toggle beyond the stroke";
+  const int line = CylinderKeyLine(PaperText(), "bucket", "length_max");
+  const std::string text =
+      ReplaceInLine(PaperText(), line, "0.133226", Num(longer.rocker_link_toggle));
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.bucket.length_max",
+                                ".* the rocker and the connecting link are in line .*"));
 }
 
 TEST(ModelLoader, RejectsStrokeThatExcludesTheReferencePose) {
