@@ -9,9 +9,10 @@
 
 #include <array>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <ctime>
 #include <random>
 #include <string>
 #include <utility>
@@ -30,10 +31,11 @@ using tiplab::testing::ReadTextFile;
 using tiplab::testing::SplitLines;
 
 constexpr std::uint64_t kBaseSeed = 0x7469706c6162ULL;  // "tiplab"
-// Cases per model file: 2 x 1500 runs in about a second on the project's 2-core machine.
+// Cases per model file: 2 x 1500 take about 3.5 s of processor time on the 2-core machine.
 constexpr int kCasesPerModel = 1500;
-// Whole-test time budget (the brief's "under ~10 s"), measured, so that a slow loader shows.
-constexpr double kTimeBudgetSeconds = 10.0;
+// Whole-test budget of processor time (about 3.5 s measured), so that a slow loader shows.
+// Processor time, not wall time: the 2-core build machine runs other builds beside the tests.
+constexpr double kCpuBudgetSeconds = 10.0;
 
 std::uint64_t SplitMix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -190,12 +192,11 @@ void FuzzModel(const std::string& file, std::uint64_t seed_offset, std::array<Ta
 }
 
 TEST(ModelFuzz, EveryMutationLoadsOrIsAnInputError) {
-  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t start = std::clock();
   std::array<Tally, kNumMutations> tally{};
   FuzzModel("paper_scale.yaml", 0, &tally);
   FuzzModel("full_size.yaml", 1000003, &tally);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   int loaded = 0, rejected = 0;
   for (int k = 0; k < kNumMutations; ++k) {
     std::printf("  %-20s loaded %4d  rejected %4d\n", MutationName(static_cast<Mutation>(k)),
@@ -203,13 +204,13 @@ TEST(ModelFuzz, EveryMutationLoadsOrIsAnInputError) {
     loaded += tally[k].loaded;
     rejected += tally[k].rejected;
   }
-  std::printf("  %d cases in %.2f s\n", loaded + rejected, seconds);
+  std::printf("  %d cases in %.2f s of processor time\n", loaded + rejected, seconds);
   EXPECT_EQ(loaded + rejected, 2 * kCasesPerModel);
   // The mutations must exercise both outcomes: all-rejected would mean the base text is broken,
   // all-loaded that the mutations miss the file's content.
   EXPECT_GT(loaded, 0);
   EXPECT_GT(rejected, loaded);
-  EXPECT_LT(seconds, kTimeBudgetSeconds);
+  EXPECT_LT(seconds, kCpuBudgetSeconds);
 }
 
 // The same seed gives the same mutated text (the mutations use raw mt19937_64 output only).
