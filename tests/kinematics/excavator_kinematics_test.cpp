@@ -337,14 +337,20 @@ TEST_P(Kinematics, BodyMotionsWithSwingMatchCentralDifferencesOfPositions) {
                       sw0.accel};
   };
   const BodyMotions m = kin.bodyMotions(s0, sw0);
+  // Reach: the bucket tip's distance from the U origin.
+  const Eigen::Vector2d tip = kin.bucketTip(s0);
+  const double reach = std::hypot(tip.x() + model_.swing.axis_x, tip.y() + model_.swing.bearing_height);
   for (int b = 0; b < kNumBodies; ++b) {
     const auto pos = [&](double t) { return kin.bodyMotions(state_at(t), swing_at(t))[b].p; };
     const Eigen::Vector3d v_fd = CentralFirst(pos, 0.0, kFirstDerivativeStep);
     const Eigen::Vector3d a_fd = CentralSecond(pos, 0.0, kSecondDerivativeStep);
-    // Scales: the reach of the machine times the rates (a body fixed at the axis has v = 0).
-    const double reach = (m[b].p - Eigen::Vector3d(model_.swing.axis_x, 0, 0)).norm() + 1.0;
-    EXPECT_LE((m[b].v - v_fd).norm(), kFirstDerivativeTol * reach) << "body " << b;
-    EXPECT_LE((m[b].a - a_fd).norm(), kSecondDerivativeTol * reach) << "body " << b;
+    // Scales: the machine's reach times the rates, and times rates squared plus accelerations
+    // (a body near the axes can have v and a near 0, so they are not their own scale).
+    const double v_scale = reach * (s0.qd.norm() + std::abs(sw0.rate));
+    const double a_scale = reach * (s0.qdd.norm() + s0.qd.squaredNorm() + std::abs(sw0.accel) +
+                                    sw0.rate * sw0.rate);
+    EXPECT_LE((m[b].v - v_fd).norm(), kFirstDerivativeTol * v_scale) << "body " << b;
+    EXPECT_LE((m[b].a - a_fd).norm(), kSecondDerivativeTol * a_scale) << "body " << b;
   }
   // The undercarriage does not move in U; the upper structure only swings.
   EXPECT_EQ(m[0].v.norm(), 0.0);

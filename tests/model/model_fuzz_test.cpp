@@ -32,7 +32,11 @@ using tiplab::testing::SplitLines;
 
 constexpr std::uint64_t kBaseSeed = 0x7469706c6162ULL;  // "tiplab"
 // Cases per model file: 2 x 1500 take about 3.5 s of processor time on the 2-core machine.
-constexpr int kCasesPerModel = 1500;
+// A longer search: build with -DTIPLAB_FUZZ_CASES_PER_MODEL=100000 (the time check then fails).
+#ifndef TIPLAB_FUZZ_CASES_PER_MODEL
+#define TIPLAB_FUZZ_CASES_PER_MODEL 1500
+#endif
+constexpr int kCasesPerModel = TIPLAB_FUZZ_CASES_PER_MODEL;
 // Whole-test budget of processor time (about 3.5 s measured), so that a slow loader shows.
 // Processor time, not wall time: the 2-core build machine runs other builds beside the tests.
 constexpr double kCpuBudgetSeconds = 10.0;
@@ -161,14 +165,26 @@ struct Tally {
   int loaded = 0, rejected = 0;
 };
 
-void FuzzModel(const std::string& file, std::uint64_t seed_offset, std::array<Tally, kNumMutations>* tally) {
+// Runs `cases` cases on one bundled file; each applies `stack` mutations in a row (the first of
+// the kind cycling with the case index, the others drawn from the case's generator).
+void FuzzModel(const std::string& file, std::uint64_t seed_offset, int cases, int stack,
+               std::array<Tally, kNumMutations>* tally) {
   const std::string text = ReadTextFile(ModelPath(file));
-  for (int c = 0; c < kCasesPerModel; ++c) {
+  for (int c = 0; c < cases; ++c) {
     const std::uint64_t seed = SplitMix64(kBaseSeed + seed_offset + static_cast<std::uint64_t>(c));
     std::mt19937_64 rng(seed);
     const auto kind = static_cast<Mutation>(c % kNumMutations);
     std::string what;
-    const std::string mutated = Mutate(text, kind, rng, &what);
+    std::string mutated = Mutate(text, kind, rng, &what);
+    for (int k = 1; k < stack; ++k) {
+      std::string more;
+      const auto next = static_cast<Mutation>(Pick(rng, kNumMutations));
+      // Replacing a number needs one; a heavily mutated text may have none left.
+      if (next == Mutation::kReplaceNumber && NumberTokens(mutated).empty()) continue;
+      if (mutated.empty()) break;
+      mutated = Mutate(mutated, next, rng, &more);
+      what += "; " + more;
+    }
     const std::string where = file + " case " + std::to_string(c) + " (" + what + ")";
     try {
       const ExcavatorModel m = ParseModel(mutated, "fuzz.yaml");
@@ -194,8 +210,8 @@ void FuzzModel(const std::string& file, std::uint64_t seed_offset, std::array<Ta
 TEST(ModelFuzz, EveryMutationLoadsOrIsAnInputError) {
   const std::clock_t start = std::clock();
   std::array<Tally, kNumMutations> tally{};
-  FuzzModel("paper_scale.yaml", 0, &tally);
-  FuzzModel("full_size.yaml", 1000003, &tally);
+  FuzzModel("paper_scale.yaml", 0, kCasesPerModel, 1, &tally);
+  FuzzModel("full_size.yaml", 1000003, kCasesPerModel, 1, &tally);
   const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   int loaded = 0, rejected = 0;
   for (int k = 0; k < kNumMutations; ++k) {
@@ -211,6 +227,21 @@ TEST(ModelFuzz, EveryMutationLoadsOrIsAnInputError) {
   EXPECT_GT(loaded, 0);
   EXPECT_GT(rejected, loaded);
   EXPECT_LT(seconds, kCpuBudgetSeconds);
+}
+
+// Two to four mutations in a row reach texts that a single one cannot (a line deleted and
+// another indented, bytes inserted into a swapped line, ...).
+TEST(ModelFuzz, StackedMutationsLoadOrAreInputErrors) {
+  std::array<Tally, kNumMutations> tally{};
+  for (int stack = 2; stack <= 4; ++stack) {
+    const std::uint64_t offset = 7000000 + 100000 * static_cast<std::uint64_t>(stack);
+    FuzzModel("paper_scale.yaml", offset, kCasesPerModel / 6, stack, &tally);
+    FuzzModel("full_size.yaml", offset + 50000, kCasesPerModel / 6, stack, &tally);
+  }
+  int loaded = 0, rejected = 0;
+  for (const Tally& t : tally) loaded += t.loaded, rejected += t.rejected;
+  EXPECT_EQ(loaded + rejected, 6 * (kCasesPerModel / 6));
+  EXPECT_GT(rejected, 0);
 }
 
 // The same seed gives the same mutated text (the mutations use raw mt19937_64 output only).
