@@ -17,6 +17,15 @@ using namespace tiplab::testing;
 // Angle round trips through the two circle intersections: each acos is well conditioned away
 // from the toggles that the model checks exclude; 1e-12 rad is a few thousand ulp of 1 rad.
 constexpr double kAngleRoundTripTol = 1e-12;
+// Products of transmissions computed by two separate circle intersections and 2 x 2 solves,
+// near 1: rounding amplified by the solves' condition, which stays below 1e3 off the toggles.
+constexpr double kReciprocalTol = 1e-12;
+// Hand-computed points of the 10-15-20 linkage: explicit sin/cos times 20, a few ulp of 20.
+constexpr double kHandPointTol = 1e-13;
+// Lengths of that linkage recomputed from solved points: a circle intersection, ulp of 30.
+constexpr double kHandLengthTol = 1e-12;
+// Link lengths recomputed from solved pins, relative to the link length: a few operations.
+constexpr double kLoopClosureRelTol = 1e-12;
 
 ExcavatorModel Load(const std::string& file) {
   return LoadModel(std::string(TIPLAB_SOURCE_DIR) + "/models/" + file);
@@ -69,12 +78,12 @@ TEST(BucketLinkage, ClosesTheLoopByHand) {
   ASSERT_TRUE(p.ok());
   const Eigen::Vector2d e1 = l.rockerLinkAt(-0.3), d1 = l.linkBucketAt(p.value.bucket);
   // E1 by explicit rotation of (0, 20) by -0.3 rad.
-  EXPECT_NEAR(e1.x(), -20.0 * std::sin(-0.3), 1e-13);
-  EXPECT_NEAR(e1.y(), 20.0 * std::cos(-0.3), 1e-13);
-  EXPECT_NEAR((d1 - e1).norm(), 10.0, 1e-12);
+  EXPECT_NEAR(e1.x(), -20.0 * std::sin(-0.3), kHandPointTol);
+  EXPECT_NEAR(e1.y(), 20.0 * std::cos(-0.3), kHandPointTol);
+  EXPECT_NEAR((d1 - e1).norm(), 10.0, kHandLengthTol);
   const double link_ref = std::atan2(12.0 - 20.0, 6.0 - 0.0);
   EXPECT_NEAR(std::remainder(std::atan2(d1.y() - e1.y(), d1.x() - e1.x()) - link_ref, 2 * M_PI),
-              p.value.link, 1e-12);
+              p.value.link, kAngleRoundTripTol);
 }
 
 class ModelLinkage : public ::testing::TestWithParam<std::string> {
@@ -104,9 +113,9 @@ TEST_P(ModelLinkage, FromRockerAndFromBucketAreInverseOverTheStroke) {
     EXPECT_NEAR(back.value.rocker, rocker, kAngleRoundTripTol);
     EXPECT_NEAR(back.value.link, fwd.value.link, kAngleRoundTripTol);
     // Reciprocal transmissions: d(bucket)/d(rocker) * d(rocker)/d(bucket) = 1.
-    EXPECT_NEAR(fwd.value.bucket_d1 * back.value.rocker_d1, 1.0, 1e-12);
+    EXPECT_NEAR(fwd.value.bucket_d1 * back.value.rocker_d1, 1.0, kReciprocalTol);
     // Link rate by either route: d(link)/d(rocker) = d(link)/d(bucket) * d(bucket)/d(rocker).
-    EXPECT_NEAR(fwd.value.link_d1, back.value.link_d1 * fwd.value.bucket_d1, 1e-12);
+    EXPECT_NEAR(fwd.value.link_d1, back.value.link_d1 * fwd.value.bucket_d1, kReciprocalTol);
     // The input's own derivatives are 1 and 0.
     EXPECT_EQ(fwd.value.rocker_d1, 1.0);
     EXPECT_EQ(fwd.value.rocker_d2, 0.0);
@@ -155,8 +164,7 @@ TEST_P(ModelLinkage, DerivativesMatchCentralDifferences) {
 TEST_P(ModelLinkage, LoopStaysClosedOverTheStroke) {
   const ExcavatorKinematics kin(Load(GetParam()));
   const BucketLinkage& l = kin.linkage();
-  // Lengths are compared to 1e-12 of the link length: rounding of a few operations.
-  const double tol = 1e-12 * l.linkLength();
+  const double tol = kLoopClosureRelTol * l.linkLength();
   for (const double rocker : RockerAngles(kin, 101)) {
     const auto p = l.fromRocker(rocker);
     ASSERT_TRUE(p.ok());

@@ -12,18 +12,26 @@
 namespace tiplab {
 namespace {
 
+// A 3-4-5 triangle is exact in doubles: one rounding of values up to 5 (ulp 8.9e-16).
+constexpr double kExactTol = 1e-15;
+// A derivative of it: a sqrt, a product and a division, a few ulp of 2.4.
+constexpr double kFewUlpTol = 1e-14;
+// dL/dq * dq/dL = 1 from two separately rounded formulas; dq/dL grows like 1/sin(phi), which
+// the stroke limits keep below about 100 (amplifying the rounding).
+constexpr double kReciprocalTol = 1e-12;
+
 // A right-angled triangle at the reference: pivot at the origin, base pin 3 m along x, rod pin
 // 4 m along z: L = 5 m, and the law of cosines is exact in doubles.
 TEST(CylinderJoint, RightTriangleByHand) {
   const CylinderJoint j({0, 0}, {3, 0}, {0, 4});
-  EXPECT_NEAR(j.lengthAt(0.0).length, 5.0, 1e-15);
-  EXPECT_NEAR(j.phi_ref(), M_PI / 2, 1e-15);
+  EXPECT_NEAR(j.lengthAt(0.0).length, 5.0, kExactTol);
+  EXPECT_NEAR(j.phi_ref(), M_PI / 2, kExactTol);
   // dL/dq = rb rr sin(phi) / L = 12 / 5.
-  EXPECT_NEAR(j.lengthAt(0.0).d1, 12.0 / 5.0, 1e-14);
+  EXPECT_NEAR(j.lengthAt(0.0).d1, 12.0 / 5.0, kFewUlpTol);
   const auto a = j.angleAt(5.0);
   ASSERT_TRUE(a.ok());
-  EXPECT_NEAR(a.value.angle, 0.0, 1e-15);
-  EXPECT_NEAR(a.value.d1, 5.0 / 12.0, 1e-14);
+  EXPECT_NEAR(a.value.angle, 0.0, kExactTol);
+  EXPECT_NEAR(a.value.d1, 5.0 / 12.0, kFewUlpTol);
 }
 
 TEST(CylinderJoint, UnreachableLengthIsReportedNotNan) {
@@ -49,11 +57,11 @@ TEST(CylinderJoint, CollinearLengthIsSingularNotNan) {
 TEST(CylinderJoint, NegativeReferenceAngleKeepsItsBranch) {
   // Rod pin below the base line: phi_ref < 0, and the inverse must stay on that side.
   const CylinderJoint j({0, 0}, {3, 0}, {0, -4});
-  EXPECT_NEAR(j.phi_ref(), -M_PI / 2, 1e-15);
+  EXPECT_NEAR(j.phi_ref(), -M_PI / 2, kExactTol);
   for (const double q : {-0.5, 0.0, 0.7}) {
     const auto a = j.angleAt(j.lengthAt(q).length);
     ASSERT_TRUE(a.ok());
-    EXPECT_NEAR(a.value.angle, q, 1e-14) << q;
+    EXPECT_NEAR(a.value.angle, q, kFewUlpTol) << q;
   }
 }
 
@@ -79,7 +87,7 @@ TEST_P(ModelCylinderJoints, LengthAngleLengthRoundTripOverTheStroke) {
       ASSERT_TRUE(a.ok()) << CylinderName(id) << " " << len << ": " << a.reason;
       EXPECT_NEAR(j.lengthAt(a.value.angle).length, len, kRoundTripTol) << CylinderName(id);
       // The two first derivatives are reciprocals.
-      EXPECT_NEAR(j.lengthAt(a.value.angle).d1 * a.value.d1, 1.0, 1e-12) << CylinderName(id);
+      EXPECT_NEAR(j.lengthAt(a.value.angle).d1 * a.value.d1, 1.0, kReciprocalTol) << CylinderName(id);
     }
   }
 }

@@ -21,6 +21,12 @@ constexpr double kRoundTripTol = 1e-12;
 // Positions computed by hand in the test with other formulas than the library's (explicit
 // cos/sin, other operation order): rounding of a few operations on coordinates up to 9 m.
 constexpr double kHandPositionTol = 1e-12;
+// One quantity computed two ways inside the library from the same rounded inputs (J qd against
+// the velocity, J qdd + Jdot qd against the acceleration, two orders of a mass sum), relative
+// to its scale: rounding of a few dozen operations.
+constexpr double kIdentityRelTol = 1e-12;
+// A sum of three angles, as the library forms it: one or two roundings of values below 2 rad.
+constexpr double kAngleSumTol = 1e-15;
 
 ExcavatorModel Load(const std::string& file) {
   return LoadModel(std::string(TIPLAB_SOURCE_DIR) + "/models/" + file);
@@ -246,7 +252,7 @@ TEST_P(Kinematics, ForwardKinematicsMatchesHandRotationOfThePinTable) {
   EXPECT_NEAR((links[1].com - arm_com).norm(), 0, kHandPositionTol);
   EXPECT_NEAR((links[2].com - bucket_com).norm(), 0, kHandPositionTol);
   EXPECT_NEAR((links[3].com - rocker_com).norm(), 0, kHandPositionTol);
-  EXPECT_NEAR(links[2].angle, q[0] + q[1] + q[2], 1e-15);
+  EXPECT_NEAR(links[2].angle, q[0] + q[1] + q[2], kAngleSumTol);
 
   // The loop closes: E1 on the rocker and on the link, D1 on the link and on the bucket.
   EXPECT_NEAR((kin.pointOnLink(Link::kRocker, pin.rocker_link, s) -
@@ -313,10 +319,10 @@ TEST_P(Kinematics, ComJacobianDotTimesRateMatchesCentralDifferences) {
       // And the mass-centre acceleration is J qdd + Jdot qd (eq. 12).
       const Eigen::Vector2d acc = kin.linkMotions(s)[link].com_acc;
       const Eigen::Vector2d eq12 = kin.comJacobian(static_cast<Link>(link), s) * s.qdd + an;
-      EXPECT_LE((acc - eq12).norm(), 1e-12 * (acc.norm() + scale)) << LinkName(static_cast<Link>(link));
+      EXPECT_LE((acc - eq12).norm(), kIdentityRelTol * (acc.norm() + scale)) << LinkName(static_cast<Link>(link));
       // And the velocity is J qd.
       EXPECT_LE((kin.linkMotions(s)[link].com_vel - kin.comJacobian(static_cast<Link>(link), s) * s.qd).norm(),
-                1e-12 * scale);
+                kIdentityRelTol * scale);
     }
   }
 }
@@ -371,7 +377,7 @@ TEST_P(Kinematics, CentreOfMassAtTheReferencePoseIsTheHandSum) {
   }
   const MechanismState ref = AtJoints(kin, {0, 0, 0});
   EXPECT_NEAR((kin.centreOfMass(ref, SwingState{}) - sum / mass).norm(), 0, kHandPositionTol);
-  EXPECT_NEAR(mass, m.totalMass(), 1e-9 * mass);
+  EXPECT_NEAR(mass, m.totalMass(), kIdentityRelTol * mass);
   // Swung a quarter turn counter-clockwise from above: S's x axis points along U's y.
   Eigen::Vector3d sum90 = m.undercarriage.inertial.mass * m.undercarriage.inertial.com;
   for (const Inertial* b : in_s) {
@@ -447,7 +453,7 @@ TEST(KinematicsSingular, RockerLinkToggleIsReportedNotInf) {
   const ExcavatorKinematics kin(RockerLinkToggleModel());
   const auto fwd = kin.linkage().fromRocker(0.0);
   ASSERT_TRUE(fwd.ok()) << fwd.reason;
-  EXPECT_NEAR(fwd.value.bucket_d1, 0.0, 1e-12);  // the construction works as intended
+  EXPECT_NEAR(fwd.value.bucket_d1, 0.0, kIdentityRelTol);  // the construction works as intended
   // Cylinder lengths at the reference pose: |A2 B1| = |B2 C1| = 5, |C2 E1| = |(10, -15)|.
   CylinderState c;
   c.length = Eigen::Vector3d(5.0, 5.0, (Eigen::Vector2d(10, 5) - Eigen::Vector2d(0, 20)).norm());
@@ -462,11 +468,15 @@ TEST(KinematicsSingular, BucketAngleTurnsBackAcrossTheRockerLinkToggle) {
   // Why the model check must keep this toggle out of the stroke: on both sides of it the bucket
   // takes the same angles, so the bucket angle does not determine the rocker (nor the cylinder).
   const ExcavatorKinematics kin(RockerLinkToggleModel());
-  const auto below = kin.linkage().fromRocker(-1e-3);
-  const auto above = kin.linkage().fromRocker(1e-3);
+  // Rocker 1 mrad either side: the bucket angles agree to second order, 1e-7 rad here against
+  // the 2e-3 rad the rocker moved.
+  constexpr double kRockerStep = 1e-3;
+  constexpr double kSecondOrderTol = 1e-7;
+  const auto below = kin.linkage().fromRocker(-kRockerStep);
+  const auto above = kin.linkage().fromRocker(kRockerStep);
   ASSERT_TRUE(below.ok() && above.ok());
   EXPECT_LT(below.value.bucket_d1 * above.value.bucket_d1, 0.0);  // the bucket turns back
-  EXPECT_NEAR(below.value.bucket, above.value.bucket, 1e-7);      // to nearly the same angle
+  EXPECT_NEAR(below.value.bucket, above.value.bucket, kSecondOrderTol);  // to nearly the same angle
 }
 
 }  // namespace

@@ -77,10 +77,12 @@ int CylinderKeyLine(const std::string& t, const std::string& cyl, const std::str
 
 TEST(ModelLoader, BundledModelsLoad) {
   const ExcavatorModel paper = LoadModel(ModelPath("paper_scale.yaml"));
-  // Table 2 masses: 9.11 + 16.94 + 7.07 + 1.69 + 0.19 kg, plus 2 x 0.02 kg of assumed linkage.
-  EXPECT_NEAR(paper.totalMass(), 35.04, 1e-12);
+  // Table 2 masses: 9.11 + 16.94 + 7.07 + 1.69 + 0.19 kg, plus 2 x 0.02 kg of assumed linkage;
+  // the sum of seven decimal fractions rounds a few times near 35 (ulp 7e-15).
+  constexpr double kMassSumTol = 1e-12;
+  EXPECT_NEAR(paper.totalMass(), 35.04, kMassSumTol);
   const ExcavatorModel full = LoadModel(ModelPath("full_size.yaml"));
-  EXPECT_NEAR(full.boom.mass, 7226.51, 1e-12);
+  EXPECT_EQ(full.boom.mass, 7226.51);  // read, not computed
 }
 
 TEST(ModelLoader, UnmodifiedTextParsesUnderAnyName) {
