@@ -74,7 +74,9 @@ class ExcavatorKinematics {
  public:
   explicit ExcavatorKinematics(const ExcavatorModel& model);
 
-  // Cylinder lengths -> joints (the paper's route, eqs. 3-11).
+  // Cylinder lengths -> joints (the paper's route, eqs. 3-11). Unreachable when a triangle or
+  // the four-bar cannot close; singular at a collinear cylinder or a four-bar toggle (link and
+  // crank in line, or rocker and link in line, where d bucket / d rocker = 0).
   KinResult<MechanismState> jointsFromCylinders(const CylinderState& cyl) const;
   // Joints -> cylinder lengths (and the linkage angles, filled into the returned state).
   KinResult<CylinderState> cylindersFromJoints(const MechanismState& joints) const;
