@@ -39,7 +39,12 @@ constexpr std::uint64_t kBaseSeed = 0x7469706c6162ULL;  // "tiplab"
 constexpr int kCasesPerModel = TIPLAB_FUZZ_CASES_PER_MODEL;
 // Whole-test budget of processor time (about 3.5 s measured), so that a slow loader shows.
 // Processor time, not wall time: the 2-core build machine runs other builds beside the tests.
+// AddressSanitizer builds (preset asan) run about 3 times slower: 9.6 s measured.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kCpuBudgetSeconds = 30.0;
+#else
 constexpr double kCpuBudgetSeconds = 10.0;
+#endif
 
 std::uint64_t SplitMix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
