@@ -102,6 +102,19 @@ TEST(ModelLoader, RejectsUnknownTopLevelKey) {
   EXPECT_THAT(ErrorOf(text), At(line, "extras", "unknown key .*"));
 }
 
+TEST(ModelLoader, RejectsUnknownKeyInAFlowMap) {
+  const int line = CylinderKeyLine(PaperText(), "arm", "valve");
+  const std::string text =
+      ReplaceInLine(PaperText(), line, "bandwidth_hz: 35.0}", "bandwidth_hz: 35.0, spool_mass: 1}");
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.arm.valve.spool_mass", "unknown key .*"));
+}
+
+TEST(ModelLoader, RejectsMissingKeyInAFlowMap) {
+  const int line = CylinderKeyLine(PaperText(), "bucket", "cushion");
+  const std::string text = ReplaceInLine(PaperText(), line, ", damping: 2.0}", "}");
+  EXPECT_THAT(ErrorOf(text), At(line, "cylinders.bucket.cushion.damping", "missing required key"));
+}
+
 TEST(ModelLoader, RejectsMissingKey) {
   // Without its mass line, the boom's mapping starts at its com line: the message points there.
   const std::string text = DeleteLine(PaperText(), BoomMassLine(PaperText()));
