@@ -101,21 +101,55 @@ void CheckCylinder(const ExcavatorModel& m, const ExcavatorKinematics& kin, Cyli
   }
 }
 
-// The bucket four-bar must close, off its toggle, for every rocker angle that the bucket
+// The bucket four-bar must close, off its toggles, for every rocker angle that the bucket
 // cylinder's stroke produces. Sampled densely (the rocker angle is monotone in the length).
+// Off the link-crank toggle means fromRocker succeeds; off the rocker-link toggle means the
+// bucket angle keeps turning one way (d bucket / d rocker keeps its sign and stays away from 0),
+// else the bucket angle would not determine the rocker and the cylinder length.
 void CheckLinkageOverStroke(const ExcavatorModel& m, const ExcavatorKinematics& kin) {
   const CylinderParams& c = m.cylinder(CylinderId::kBucket);
   constexpr int kSamples = 2001;
+  double first_d1 = 0;
   for (int i = 0; i < kSamples; ++i) {
     const double len = c.length_min + (c.length_max - c.length_min) * i / (kSamples - 1.0);
+    const bool upper = len > 0.5 * (c.length_min + c.length_max);
+    const std::string key = std::string("cylinders.bucket.") + (upper ? "length_max" : "length_min");
     const auto a = kin.cylinderJoint(CylinderId::kBucket).angleAt(len);
     const auto pose = a.ok() ? kin.linkage().fromRocker(a.value.angle)
                              : KinResult<LinkagePose>::Fail(a.status, a.reason);
-    if (!pose.ok()) {
-      const bool upper = len > 0.5 * (c.length_min + c.length_max);
-      Fail(m, std::string("cylinders.bucket.") + (upper ? "length_max" : "length_min"),
-           "at a bucket cylinder length of " + Num(len) + " m the " + pose.reason);
+    if (!pose.ok()) Fail(m, key, "at a bucket cylinder length of " + Num(len) + " m the " + pose.reason);
+    const double d1 = pose.value.bucket_d1;
+    if (i == 0) first_d1 = d1;
+    if (!(std::abs(d1) > 1e-9) || (d1 > 0) != (first_d1 > 0)) {
+      Fail(m, key, "at a bucket cylinder length of " + Num(len) + " m the rocker and the "
+                   "connecting link are in line (a toggle of the bucket four-bar): the bucket "
+                   "angle turns back and no longer determines the cylinder length");
     }
+  }
+}
+
+// Finite inputs can still overflow (a mass centre at 1e308 m): every body's mass moment
+// m p about U's origin at the reference pose, and their sum, must be finite, or the centre of
+// mass and everything built on it would be Inf or NaN.
+void CheckMassMomentsFinite(const ExcavatorModel& m, const ExcavatorKinematics& kin) {
+  const auto ref = kin.completeLinkage(MechanismState{});
+  if (!ref.ok()) Fail(m, "mechanism.pins", "the reference pose does not close: " + ref.reason);
+  const BodyMotions bodies = kin.bodyMotions(ref.value, SwingState{});
+  const char* const keys[kNumBodies] = {"undercarriage.body.com", "bodies.upper_structure.com",
+                                        "bodies.boom.com",        "bodies.arm.com",
+                                        "bodies.bucket.com",      "bodies.rocker.com",
+                                        "bodies.link.com"};
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int i = 0; i < kNumBodies; ++i) {
+    const Eigen::Vector3d moment = kin.masses()[i] * bodies[i].p;
+    if (!moment.allFinite()) {
+      Fail(m, keys[i], "mass times mass-centre position in U overflows (the mass centre, the "
+                       "mass or the swing axis position is far too large)");
+    }
+    sum += moment;
+  }
+  if (!sum.allFinite() || !std::isfinite(m.totalMass())) {
+    Fail(m, "bodies", "the machine's total mass or mass moment overflows");
   }
 }
 
@@ -143,6 +177,7 @@ void ValidateModel(const ExcavatorModel& m) {
   const ExcavatorKinematics kin(m);
   for (int i = 0; i < kNumCylinders; ++i) CheckCylinder(m, kin, static_cast<CylinderId>(i));
   CheckLinkageOverStroke(m, kin);
+  CheckMassMomentsFinite(m, kin);
 }
 
 }  // namespace tiplab
