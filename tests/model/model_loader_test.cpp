@@ -161,7 +161,7 @@ TEST(ModelLoader, RejectsInfInsideAList) {
 
 TEST(ModelLoader, RejectsOverflowingNumber) {
   const int line = FindLine(PaperText(), {"ground:", "  stiffness:"});
-  const std::string text = ReplaceInLine(PaperText(), line, "2.1e7", "2.1e999");
+  const std::string text = ReplaceInLine(PaperText(), line, "1.0e8", "2.1e999");
   EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "expected a finite number.*"));
 }
 
@@ -350,7 +350,7 @@ TEST(ModelLoader, RejectsCushionsLongerThanTheStroke) {
 
 TEST(ModelLoader, RejectsZeroGroundStiffness) {
   const int line = FindLine(PaperText(), {"ground:", "  stiffness:"});
-  const std::string text = ReplaceInLine(PaperText(), line, "2.1e7", "0.0");
+  const std::string text = ReplaceInLine(PaperText(), line, "1.0e8", "0.0");
   EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "must be positive, got 0.0"));
 }
 
