@@ -12,5 +12,8 @@ using Action = std::function<int()>;
 
 Action AddCheckCommand(CLI::App& app);
 Action AddSimulateCommand(CLI::App& app);
+Action AddRunCommand(CLI::App& app);
+Action AddMergeCommand(CLI::App& app);
+Action AddReportCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

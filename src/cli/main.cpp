@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   std::vector<tiplab::cli::Action> actions;
   actions.push_back(tiplab::cli::AddCheckCommand(app));
   actions.push_back(tiplab::cli::AddSimulateCommand(app));
+  actions.push_back(tiplab::cli::AddRunCommand(app));
+  actions.push_back(tiplab::cli::AddMergeCommand(app));
+  actions.push_back(tiplab::cli::AddReportCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

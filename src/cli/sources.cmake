@@ -1,6 +1,7 @@
 target_sources(tiplab_cli PRIVATE
   cli/main.cpp
   cli/check_command.cpp
+  cli/experiment_commands.cpp
   cli/simulate_command.cpp
 )
 

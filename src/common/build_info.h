@@ -5,5 +5,6 @@ namespace tiplab {
 
 const char* GitRevision();     // `git describe --always --dirty` at configure time, or "unknown"
 const char* SimbodyVersion();  // as found by CMake
+const char* SourceDir();       // the source tree this program was built from (tools/ live there)
 
 }  // namespace tiplab

@@ -84,7 +84,9 @@ EstimatorMetrics EvaluateEstimator(const std::string& label, const std::vector<T
       ++m.invalid;
       continue;
     }
-    if (!standing) continue;
+    // Accuracy is scored while the machine stands: up to the tip-over onset. Past it the base
+    // rotates about an edge, which no on-board estimator here models.
+    if (!standing || (m.event && r.t > m.event_time)) continue;
     ex.push_back(e.point.x()), ey.push_back(e.point.y());
     tx.push_back(r.cop_U.x()), ty.push_back(r.cop_U.y());
     const double dm = e.normalized_margin - true_margin;

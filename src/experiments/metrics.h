@@ -1,6 +1,7 @@
 // Accuracy of one estimator against the ground truth over one case, in U's ground plane:
 // errors e(t) = estimate(t) - true CoP(t) at the sensor samples where the machine stands
-// (contact force > 0) and the estimate is valid.
+// (contact force > 0), the estimate is valid, and the tip-over onset (the true CoP's normalised
+// margin below event_margin) has not yet come. Warnings are scored over the whole run.
 #pragma once
 
 #include <string>

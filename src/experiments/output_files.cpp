@@ -41,6 +41,7 @@ void WriteProvenance(const ExperimentSpec& e, const std::string& out) {
   id["hash"] = HashText(e.canonical);
   id["experiment_file"] = e.file;
   id["cases"] = e.caseCount();
+  id["paper_claims"] = e.paper_claims;
   WriteFileAtomically(out + "/experiment.json", id.dump(2) + "\n");
   WriteFileAtomically(out + "/experiment.resolved.txt", e.canonical + "\n");
   const auto dump = [](const YAML::Node& n) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -209,8 +210,11 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
     }
     todo.push_back(i);
   }
-  // Cases of one physical truth are consecutive (seed is the fastest index), so workers that
-  // take cases in order mostly reuse a truth another worker has simulated.
+  // Seed-major order: the first cases of distinct ground truths come first, so that the
+  // workers simulate different truths in parallel instead of waiting for the same one.
+  std::stable_sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) {
+    return CaseOf(e, a).seed < CaseOf(e, b).seed;
+  });
   TruthCache cache;
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex err_mutex, print_mutex;

@@ -1,0 +1,166 @@
+#include "experiments/report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/build_info.h"
+#include "common/input_error.h"
+#include "experiments/claims.h"
+#include "experiments/output_files.h"
+#include "experiments/summary_table.h"
+
+namespace tiplab {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+Json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceLocation{path, 0, 0}, "", "cannot open");
+  Json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw InputError(SourceLocation{path, 0, 0}, "", std::string("not valid JSON: ") + e.what());
+  }
+  return j;
+}
+
+std::vector<Json> ReadCases(const std::string& dir) {
+  std::vector<std::string> names;
+  if (fs::exists(dir + "/cases")) {
+    for (const auto& entry : fs::directory_iterator(dir + "/cases")) {
+      const std::string n = entry.path().filename().string();
+      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) names.push_back(n);
+    }
+  }
+  std::sort(names.begin(), names.end());  // zero-padded indices: name order is case order
+  std::vector<Json> out;
+  for (const auto& n : names) out.push_back(ReadJson(dir + "/cases/" + n));
+  return out;
+}
+
+std::string Num(double v) { return fmt::format("{:.9g}", v); }
+
+std::string MetricsCsv(const std::vector<Json>& cases) {
+  std::string csv =
+      "case,scenario,point,seed_index,estimator,status,samples,invalid,rmse_x,max_abs_x,p95_x,"
+      "bias_x,lag_x,jitter_x,rmse_y,max_abs_y,p95_y,bias_y,lag_y,jitter_y,margin_rmse,event,"
+      "event_time,first_warning,lead_time,missed,false_alarms,tipover_time\n";
+  for (const Json& c : cases) {
+    const std::string head = fmt::format("{},\"{}\",\"{}\",{}", c["index"].get<long>(),
+                                         c["scenario"].get<std::string>(),
+                                         c["point"].get<std::string>(), c["seed_index"].get<int>());
+    if (!c["simulation_ok"].get<bool>()) {
+      csv += head + ",,failed" + std::string(21, ',') + Num(c["tipover_time"].get<double>()) + "\n";
+      continue;
+    }
+    for (const Json& e : c["estimators"]) {
+      const auto ax = [&](const char* a) {
+        const Json& x = e[a];
+        return fmt::format("{},{},{},{},{},{}", Num(x["rmse"]), Num(x["max_abs"]), Num(x["p95"]),
+                           Num(x["bias"]), Num(x["lag"]), Num(x["jitter"]));
+      };
+      csv += fmt::format("{},{},ok,{},{},{},{},{},{},{},{},{},{},{},{}\n", head,
+                         e["label"].get<std::string>(), e["samples"].get<int>(),
+                         e["invalid"].get<int>(), ax("x"), ax("y"), Num(e["margin_rmse"]),
+                         int(e["event"].get<bool>()), Num(e["event_time"]),
+                         Num(e["first_warning"]), Num(e["lead_time"]),
+                         int(e["missed"].get<bool>()), e["false_alarms"].get<int>(),
+                         Num(c["tipover_time"].get<double>()));
+    }
+  }
+  return csv;
+}
+
+}  // namespace
+
+ReportSummary WriteReport(const std::string& dir, const ReportOptions& opts) {
+  ReportSummary sum;
+  const Json exp = ReadJson(dir + "/experiment.json");
+  sum.cases_expected = exp["cases"].get<std::size_t>();
+  const std::vector<Json> cases = ReadCases(dir);
+  sum.cases_present = cases.size();
+  for (const Json& c : cases) {
+    if (!c["simulation_ok"].get<bool>()) ++sum.cases_failed;
+  }
+  const auto write = [&](const std::string& name, const std::string& text) {
+    WriteFileAtomically(dir + "/" + name, text);
+    sum.files.push_back(name);
+  };
+  write("metrics.csv", MetricsCsv(cases));
+  const SummaryTable table = BuildSummary(cases);
+  const std::string title = exp["name"].get<std::string>();
+  const std::string note =
+      sum.cases_present == sum.cases_expected
+          ? ""
+          : fmt::format("Incomplete: {} of {} cases present.", sum.cases_present,
+                        sum.cases_expected);
+  write("summary.csv", SummaryCsv(table));
+  write("summary.md", SummaryMarkdown(table, title, note, cases));
+  write("summary.tex", SummaryLatex(table, title));
+  if (exp.value("paper_claims", false)) write("claims.md", PaperClaims(table, cases));
+  if (opts.plots && fs::exists("/usr/bin/python3")) {
+    const std::string script = std::string(SourceDir()) + "/tools/plot_results.py";
+    if (fs::exists(script)) {
+      const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "' > '" + dir +
+                              "/plots.log' 2>&1";
+      if (std::system(cmd.c_str()) == 0) {
+        sum.files.push_back("plots/");
+      } else {
+        sum.files.push_back("plots.log (plotting failed; see it)");
+      }
+    }
+  }
+  return sum;
+}
+
+ReportSummary MergeResults(const std::vector<std::string>& dirs, const std::string& out,
+                           const ReportOptions& opts) {
+  if (dirs.empty()) throw InputError("merge: no shard folders given");
+  const Json first = ReadJson(dirs.front() + "/experiment.json");
+  const std::string hash = first["hash"].get<std::string>();
+  fs::create_directories(out + "/cases");
+  fs::create_directories(out + "/series");
+  fs::create_directories(out + "/truth");
+  if (fs::exists(out + "/experiment.json")) {
+    const Json o = ReadJson(out + "/experiment.json");
+    if (o["hash"].get<std::string>() != hash) {
+      throw InputError(SourceLocation{out + "/experiment.json", 0, 0}, "",
+                       "this folder holds the results of another experiment");
+    }
+  }
+  for (const std::string& d : dirs) {
+    const Json j = ReadJson(d + "/experiment.json");
+    if (j["hash"].get<std::string>() != hash) {
+      throw InputError(SourceLocation{d + "/experiment.json", 0, 0}, "",
+                       "shard of another experiment (" + j["hash"].get<std::string>() +
+                           ", expected " + hash + ")");
+    }
+    if (fs::equivalent(d, out)) continue;
+    for (const char* f : {"experiment.json", "experiment.resolved.txt", "model.yaml",
+                          "estimator_model.yaml", "provenance.json"}) {
+      if (fs::exists(d + "/" + f) && !fs::exists(out + "/" + f)) fs::copy_file(d + "/" + f, out + "/" + f);
+    }
+    for (const char* sub : {"cases", "series", "truth"}) {
+      if (!fs::exists(d + "/" + sub)) continue;
+      for (const auto& e : fs::directory_iterator(d + "/" + sub)) {
+        const std::string name = e.path().filename().string();
+        if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) continue;
+        fs::copy_file(e.path(), out + "/" + sub + "/" + name, fs::copy_options::skip_existing);
+      }
+    }
+  }
+  return WriteReport(out, opts);
+}
+
+}  // namespace tiplab

@@ -1,0 +1,194 @@
+#include "experiments/summary_table.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace tiplab {
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+Stat StatOf(const std::vector<double>& v) {
+  Stat s;
+  s.n = static_cast<int>(v.size());
+  if (s.n == 0) {
+    s.mean = NAN;
+    s.ci = NAN;
+    return s;
+  }
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / s.n;
+  if (s.n < 2) {
+    s.ci = NAN;
+    return s;
+  }
+  double sq = 0;
+  for (double x : v) sq += (x - s.mean) * (x - s.mean);
+  s.ci = StudentT975(s.n - 1) * std::sqrt(sq / (s.n - 1)) / std::sqrt(static_cast<double>(s.n));
+  return s;
+}
+
+struct Acc {
+  SummaryRow row;
+  std::vector<double> rmse_x, p95_x, max_x, bias_x, lag_x, jitter_x, rmse_y, margin, lead;
+};
+
+// Length in mm (tables read better in mm for both models), time in ms.
+std::string Mm(const Stat& s) {
+  if (s.n == 0 || !std::isfinite(s.mean)) return "-";
+  if (!std::isfinite(s.ci)) return fmt::format("{:.2f}", 1e3 * s.mean);
+  return fmt::format("{:.2f} ± {:.2f}", 1e3 * s.mean, 1e3 * s.ci);
+}
+std::string Plain(const Stat& s, double scale, int digits) {
+  if (s.n == 0 || !std::isfinite(s.mean)) return "-";
+  if (!std::isfinite(s.ci)) return fmt::format("{:.{}f}", scale * s.mean, digits);
+  return fmt::format("{:.{}f} ± {:.{}f}", scale * s.mean, digits, scale * s.ci, digits);
+}
+std::string TexEscape(std::string s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '_' || c == '%' || c == '&' || c == '#') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+double StudentT975(int dof) {
+  static const double table[] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365,
+                                 2.306,  2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
+                                 2.120,  2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069,
+                                 2.064,  2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof < 1) return NAN;
+  if (dof <= 30) return table[dof];
+  if (dof <= 60) return 2.000 + (2.042 - 2.000) * (60.0 - dof) / 30.0;
+  if (dof <= 120) return 1.980 + (2.000 - 1.980) * (120.0 - dof) / 60.0;
+  return 1.960;
+}
+
+const SummaryRow* SummaryTable::find(int scenario, int point, const std::string& est) const {
+  for (const SummaryRow& r : rows) {
+    if (r.scenario_index == scenario && r.point_index == point && r.estimator == est) return &r;
+  }
+  return nullptr;
+}
+
+SummaryTable BuildSummary(const std::vector<Json>& cases) {
+  std::map<std::tuple<int, int, int>, Acc> groups;  // (scenario, point, estimator order)
+  std::map<std::string, int> est_order;
+  std::map<std::pair<int, int>, int> failed;
+  for (const Json& c : cases) {
+    const int s = c["scenario_index"].get<int>(), p = c["point_index"].get<int>();
+    if (!c["simulation_ok"].get<bool>()) {
+      ++failed[{s, p}];
+      continue;
+    }
+    for (const Json& e : c["estimators"]) {
+      const std::string label = e["label"].get<std::string>();
+      if (!est_order.count(label)) est_order[label] = static_cast<int>(est_order.size());
+      Acc& a = groups[{s, p, est_order[label]}];
+      a.row.scenario_index = s, a.row.point_index = p;
+      a.row.scenario = c["scenario"].get<std::string>();
+      a.row.point = c["point"].get<std::string>();
+      a.row.estimator = label;
+      ++a.row.cases;
+      a.rmse_x.push_back(e["x"]["rmse"]), a.p95_x.push_back(e["x"]["p95"]);
+      a.max_x.push_back(e["x"]["max_abs"]), a.bias_x.push_back(e["x"]["bias"]);
+      a.lag_x.push_back(e["x"]["lag"]), a.jitter_x.push_back(e["x"]["jitter"]);
+      a.rmse_y.push_back(e["y"]["rmse"]), a.margin.push_back(e["margin_rmse"]);
+      if (e["event"].get<bool>()) {
+        ++a.row.events;
+        if (e["missed"].get<bool>()) {
+          ++a.row.missed;
+        } else {
+          a.lead.push_back(e["lead_time"]);
+        }
+      }
+      a.row.false_alarms += e["false_alarms"].get<int>();
+    }
+  }
+  SummaryTable t;
+  for (auto& [key, a] : groups) {
+    SummaryRow r = a.row;
+    r.failed = failed[{r.scenario_index, r.point_index}];
+    r.rmse_x = StatOf(a.rmse_x), r.p95_x = StatOf(a.p95_x), r.max_x = StatOf(a.max_x);
+    r.bias_x = StatOf(a.bias_x), r.lag_x = StatOf(a.lag_x), r.jitter_x = StatOf(a.jitter_x);
+    r.rmse_y = StatOf(a.rmse_y), r.margin_rmse = StatOf(a.margin), r.lead_time = StatOf(a.lead);
+    t.rows.push_back(r);
+  }
+  return t;
+}
+
+std::string SummaryCsv(const SummaryTable& t) {
+  std::string csv =
+      "scenario,point,estimator,cases,failed,rmse_x,rmse_x_ci,p95_x,p95_x_ci,max_x,max_x_ci,"
+      "bias_x,bias_x_ci,lag_x,lag_x_ci,jitter_x,jitter_x_ci,rmse_y,rmse_y_ci,margin_rmse,"
+      "margin_rmse_ci,lead_time,lead_time_ci,events,missed,false_alarms\n";
+  const auto st = [](const Stat& s) { return fmt::format("{:.9g},{:.9g}", s.mean, s.ci); };
+  for (const SummaryRow& r : t.rows) {
+    csv += fmt::format("\"{}\",\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.scenario,
+                       r.point, r.estimator, r.cases, r.failed, st(r.rmse_x), st(r.p95_x),
+                       st(r.max_x), st(r.bias_x), st(r.lag_x), st(r.jitter_x), st(r.rmse_y),
+                       st(r.margin_rmse), st(r.lead_time), r.events, r.missed, r.false_alarms);
+  }
+  return csv;
+}
+
+std::string SummaryMarkdown(const SummaryTable& t, const std::string& title,
+                            const std::string& note, const std::vector<Json>& cases) {
+  std::string md = "# " + title + ": estimator accuracy against the true centre of pressure\n\n";
+  if (!note.empty()) md += "**" + note + "**\n\n";
+  md += "Errors of each estimate against the ground truth's CoP in the undercarriage frame, x "
+        "forward, y left, in mm (mean ± 95 % CI over seeds where there are several). Lag: the "
+        "shift of the truth that best matches the estimate (ms, positive = the estimate trails). "
+        "Jitter: RMS sample-to-sample change of the error (noise). Margin: RMS error of the "
+        "normalised stability margin. Lead: warning time before the true CoP reaches the event "
+        "margin (s); missed: events without an earlier warning.\n\n";
+  md += "| scenario | sweep point | estimator | n | RMSE x | p95 x | max x | bias x | lag x [ms] | "
+        "jitter x | RMSE y | margin RMSE | lead [s] | missed / events | false alarms |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const SummaryRow& r : t.rows) {
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} / {} | {} |\n",
+                      r.scenario, r.point, r.estimator, r.cases, Mm(r.rmse_x), Mm(r.p95_x),
+                      Mm(r.max_x), Mm(r.bias_x), Plain(r.lag_x, 1e3, 0), Mm(r.jitter_x),
+                      Mm(r.rmse_y), Plain(r.margin_rmse, 1.0, 3), Plain(r.lead_time, 1.0, 3),
+                      r.missed, r.events, r.false_alarms);
+  }
+  std::string failed;
+  for (const Json& c : cases) {
+    if (!c["simulation_ok"].get<bool>()) {
+      failed += fmt::format("- case {} ({}, {}): {}\n", c["index"].get<long>(),
+                            c["scenario"].get<std::string>(), c["point"].get<std::string>(),
+                            c["simulation_failure"].get<std::string>());
+    }
+  }
+  if (!failed.empty()) md += "\n## Failed cases\n\n" + failed;
+  return md;
+}
+
+std::string SummaryLatex(const SummaryTable& t, const std::string& title) {
+  std::string tex = "% " + title + " (generated by tiplab report; needs \\usepackage{booktabs})\n";
+  tex += "\\begin{tabular}{lllrrrrrr}\n\\toprule\n";
+  tex += "Scenario & Point & Estimator & RMSE$_x$ [mm] & p95$_x$ [mm] & max$_x$ [mm] & "
+         "lag$_x$ [ms] & RMSE$_y$ [mm] & lead [s] \\\\\n\\midrule\n";
+  const auto cell = [](const Stat& s, double scale, int digits) {
+    if (s.n == 0 || !std::isfinite(s.mean)) return std::string("--");
+    if (!std::isfinite(s.ci)) return fmt::format("{:.{}f}", scale * s.mean, digits);
+    return fmt::format("${:.{}f} \\pm {:.{}f}$", scale * s.mean, digits, scale * s.ci, digits);
+  };
+  for (const SummaryRow& r : t.rows) {
+    tex += fmt::format("{} & {} & {} & {} & {} & {} & {} & {} & {} \\\\\n", TexEscape(r.scenario),
+                       TexEscape(r.point), TexEscape(r.estimator), cell(r.rmse_x, 1e3, 2),
+                       cell(r.p95_x, 1e3, 2), cell(r.max_x, 1e3, 2), cell(r.lag_x, 1e3, 0),
+                       cell(r.rmse_y, 1e3, 2), cell(r.lead_time, 1.0, 3));
+  }
+  tex += "\\bottomrule\n\\end{tabular}\n";
+  return tex;
+}
+
+}  // namespace tiplab

@@ -1,0 +1,42 @@
+// Accuracy per (scenario, sweep point, estimator), over the seeds: mean and 95 % confidence
+// half-width (Student t, n - 1 degrees of freedom).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace tiplab {
+
+struct Stat {
+  int n = 0;
+  double mean = 0;
+  double ci = 0;  // half-width of the 95 % interval; NaN when n < 2
+};
+
+struct SummaryRow {
+  int scenario_index = 0, point_index = 0;
+  std::string scenario, point, estimator;
+  int cases = 0;  // cases with a ground truth (failed simulations are counted in `failed`)
+  int failed = 0;
+  Stat rmse_x, p95_x, max_x, bias_x, lag_x, jitter_x, rmse_y, margin_rmse, lead_time;
+  int events = 0, missed = 0, false_alarms = 0;
+};
+
+struct SummaryTable {
+  std::vector<SummaryRow> rows;
+  // The row for (scenario, point, estimator), or nullptr.
+  const SummaryRow* find(int scenario, int point, const std::string& estimator) const;
+};
+
+SummaryTable BuildSummary(const std::vector<nlohmann::ordered_json>& cases);
+std::string SummaryCsv(const SummaryTable& t);
+std::string SummaryMarkdown(const SummaryTable& t, const std::string& title,
+                            const std::string& note,
+                            const std::vector<nlohmann::ordered_json>& cases);
+std::string SummaryLatex(const SummaryTable& t, const std::string& title);
+// Student t quantile t_{0.975, dof}.
+double StudentT975(int dof);
+
+}  // namespace tiplab
