@@ -49,3 +49,11 @@ tiplab_add_test(estimation_tests quick
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp
   estimation/sample_stream.cpp)
+# The runner tests drive the built tiplab program.
+tiplab_add_test(experiment_runner_tests full
+  experiments/runner_test.cpp)
+add_dependencies(experiment_runner_tests tiplab_cli)
+add_test(NAME GnuParallel.ShardedSweepMergesToTheSingleRun
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gnu_parallel_test.sh $<TARGET_FILE:tiplab_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/experiments/data/tiny_experiment.yaml)
+set_tests_properties(GnuParallel.ShardedSweepMergesToTheSingleRun PROPERTIES LABELS full TIMEOUT 300)

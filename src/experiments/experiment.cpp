@@ -15,6 +15,14 @@ std::string DirOf(const std::string& file) {
   return slash == std::string::npos ? std::string() : file.substr(0, slash + 1);
 }
 
+// A value as it reads in a label: plain scalars as written, anything else in flow style.
+std::string LabelText(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.c_str();
+}
+
 std::string Resolve(const std::string& dir, const std::string& path) {
   return (!path.empty() && path[0] == '/') ? path : dir + path;
 }
@@ -141,7 +149,7 @@ ExperimentSpec LoadExperiment(const std::string& path) {
           for (std::size_t v = 0; v < values.size(); ++v) {
             SweepPoint n = sp;
             n.settings.emplace_back(p, YAML::Clone(values.at(v).node()));
-            n.label += (n.label.empty() ? "" : ", ") + p + "=" + CanonicalYaml(values.at(v).node());
+            n.label += (n.label.empty() ? "" : ", ") + p + "=" + LabelText(values.at(v).node());
             next.push_back(n);
           }
         }
@@ -159,7 +167,7 @@ ExperimentSpec LoadExperiment(const std::string& path) {
         for (const std::string& k : cm.keys()) {
           CheckSweepPath(cm.get(k), k);
           sp.settings.emplace_back(k, YAML::Clone(cm.get(k).node()));
-          sp.label += (sp.label.empty() ? "" : ", ") + k + "=" + CanonicalYaml(cm.get(k).node());
+          sp.label += (sp.label.empty() ? "" : ", ") + k + "=" + LabelText(cm.get(k).node());
         }
         cm.finish();
         points.push_back(sp);
