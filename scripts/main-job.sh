@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds, and runs the main job. Results go to out/main/.
-# Until the experiment programs exist, the main job validates and summarises the bundled models.
+# Installs the dependencies, builds, and runs the main job: the paper reproduction
+# (experiments/paper_reproduction.yaml) on the bundled scale model. Results in
+# out/paper_reproduction/ (summary.md, claims.md, summary.tex, metrics.csv, plots/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh opt
-mkdir -p out/main
-./build/opt/tiplab check models/*.yaml | tee out/main/models.txt
+./build/opt/tiplab check models/*.yaml experiments/*.yaml
+out=out/paper_reproduction
+./build/opt/tiplab run experiments/paper_reproduction.yaml --out "$out"
+echo
+cat "$out/claims.md"
+echo
+echo "Tables: $out/summary.md (Markdown), $out/summary.tex (LaTeX), $out/summary.csv; plots: $out/plots/"

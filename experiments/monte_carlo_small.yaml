@@ -1,0 +1,32 @@
+# A small Monte Carlo on both paper cases: 30 noise seeds each, for confidence intervals; the
+# committed one in results/. experiments/monte_carlo.yaml is the full-size study (1000 seeds).
+kind: experiment
+name: monte_carlo_small
+description: >
+  SCZMP paper, Tables 3 and 4, on models/paper_scale.yaml; joint-acceleration noise of
+  2 rad/s^2 (1 sigma) on each joint, 30 seeds; sensors at 100 Hz.
+model: ../models/paper_scale.yaml
+scenarios:
+  - file: scenarios/paper_table3_stable.yaml
+  - file: scenarios/paper_table4_unstable.yaml
+sensors:
+  sample_rate: 100            # [assumption] a typical machine-controller rate
+  stroke_noise: 0.0           # the paper's noise is on the accelerations only
+  stroke_resolution: 0.0
+  stroke_bias: [0, 0, 0]
+  joint_accel: true           # the paper's ZMP uses joint accelerations ...
+  joint_accel_noise: 2.0      # ... with Gaussian noise [assumption: 2 rad/s^2, 1 sigma]
+  imu: {enabled: false, angle_noise: 0.0, rate_noise: 0.0}
+estimators:
+  - {name: cog}
+  - name: zmp
+    params: {accel_source: measured}
+  - name: sczmp               # Fig. 8: clamp to the kinematic error scope, 5 Hz Butterworth
+    params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
+  - name: kalman_zmp
+    params: {kalman: {joint_accel_sigma: 2.0}}
+metrics:
+  event_margin: 0.05          # tip-over onset: the true CoP within 5 % of the half-length of an edge
+  warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm
+seeds: {base: 1, count: 30}
+outputs: {time_series: false, truth_series: false, paper_claims: false}
