@@ -4,6 +4,7 @@
 #   model/       excavator model files: data, strict loader, physical checks
 #   kinematics/  cylinder <-> joint, bucket four-bar, forward kinematics, CoG (Eigen only)
 #   cli/         the tiplab command-line program (thin)
+#   sundials/    tiplab_sundials: CVODE/IDA in a symbol-isolated shared library (own CMakeLists)
 add_library(tiplab STATIC)
 target_include_directories(tiplab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tiplab PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
@@ -12,6 +13,8 @@ target_link_libraries(tiplab PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_jso
 include(common/sources.cmake)
 include(model/sources.cmake)
 include(kinematics/sources.cmake)
+
+add_subdirectory(sundials)
 
 add_executable(tiplab_cli)
 include(cli/sources.cmake)

@@ -19,3 +19,17 @@ tiplab_add_test(model_tests quick
   model/model_loader_test.cpp)
 tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp)
+
+# tiplab_sundials: solver unit tests, the one-process isolation test (built with either library
+# first on the link line) and the exported-symbol check.
+tiplab_add_test(sundials_tests quick
+  sundials/cvode_bdf_test.cpp
+  sundials/ida_dae_test.cpp)
+target_link_libraries(sundials_tests PRIVATE tiplab_sundials)
+tiplab_add_test(sundials_isolation_sundials_first quick sundials/isolation_test.cpp)
+target_link_libraries(sundials_isolation_sundials_first PRIVATE tiplab_sundials tiplab_simbody)
+tiplab_add_test(sundials_isolation_simbody_first quick sundials/isolation_test.cpp)
+target_link_libraries(sundials_isolation_simbody_first PRIVATE tiplab_simbody tiplab_sundials)
+add_test(NAME sundials_exports
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sundials/check_exports.sh $<TARGET_FILE:tiplab_sundials>)
+set_tests_properties(sundials_exports PROPERTIES LABELS quick)
