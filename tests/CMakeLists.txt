@@ -33,3 +33,9 @@ target_link_libraries(sundials_isolation_simbody_first PRIVATE tiplab_simbody ti
 add_test(NAME sundials_exports
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sundials/check_exports.sh $<TARGET_FILE:tiplab_sundials>)
 set_tests_properties(sundials_exports PROPERTIES LABELS quick)
+
+# Andrews' squeezing mechanism: the published equations, and the Simbody model against them.
+tiplab_add_test(validation_tests quick
+  validation/andrews_agreement_test.cpp
+  validation/andrews_equations_test.cpp)
+target_link_libraries(validation_tests PRIVATE tiplab_validation)

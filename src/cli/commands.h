@@ -11,5 +11,6 @@ namespace tiplab::cli {
 using Action = std::function<int()>;
 
 Action AddCheckCommand(CLI::App& app);
+Action AddValidateCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

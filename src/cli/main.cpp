@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<tiplab::cli::Action> actions;
   actions.push_back(tiplab::cli::AddCheckCommand(app));
+  actions.push_back(tiplab::cli::AddValidateCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,4 +1,5 @@
 target_sources(tiplab_cli PRIVATE
   cli/main.cpp
   cli/check_command.cpp
+  cli/validate_command.cpp
 )

@@ -1,0 +1,14 @@
+# tiplab_validation: validation problems of the dynamics engine (Andrews' squeezing mechanism:
+# a Simbody model against the published DAE integrated by the isolated IDA). A library of its
+# own so the Simbody and tiplab_sundials dependencies stay off the core tiplab library.
+add_library(tiplab_validation STATIC
+  andrews_compare.cpp
+  andrews_equations.cpp
+  andrews_ida.cpp
+  andrews_report.cpp
+  andrews_simbody.cpp
+  andrews_trajectory.cpp
+  andrews_validation.cpp
+)
+target_link_libraries(tiplab_validation PUBLIC tiplab tiplab_sundials
+  PRIVATE tiplab_simbody tiplab_warnings)

@@ -1,0 +1,56 @@
+// Andrews' squeezing mechanism built twice: the Simbody multibody model (andrews_simbody.h)
+// against the published equations integrated by the isolated IDA (andrews_ida.h), and both
+// against the Test Set's reference solution at t = 0.03 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "validation/andrews_compare.h"
+#include "validation/andrews_ida.h"
+#include "validation/andrews_reference.h"
+#include "validation/andrews_simbody.h"
+
+namespace tiplab::validation {
+namespace {
+
+// Integrator accuracy of these tests: RK-Merson and IDA at 1e-10 agree to about 1e-7 in the
+// angles (docs/validation.md); the issue asks for 1e-6.
+constexpr double kAccuracy = 1e-10;
+constexpr double kAngleRel = 1e-6;  // componentwise, angles
+constexpr double kRateRel = 1e-6;   // normwise, rates (max |dv| / max |v|)
+// Simbody's forward dynamics from the assembled start against the 18-digit published q''.
+constexpr double kAccelRel = 1e-10;
+
+TEST(AndrewsAgreementTest, SimbodyInitialAccelerationsMatchPublishedValues) {
+  const Angles qdd = CalcAndrewsSimbodyInitialAccelerations(AndrewsParameters{});
+  EXPECT_NEAR(qdd[0], kAndrewsQdd0[0], kAccelRel * std::abs(kAndrewsQdd0[0]));
+  EXPECT_NEAR(qdd[1], kAndrewsQdd0[1], kAccelRel * std::abs(kAndrewsQdd0[1]));
+  // q''3..7 vanish; their scale is set by q''1 (about 1e4 rad/s^2).
+  for (int i = 2; i < 7; ++i) EXPECT_NEAR(qdd[i], 0.0, 1e-6) << "q''" << i + 1;
+}
+
+TEST(AndrewsAgreementTest, SimbodyAndPublishedDaeAgreeAtEndTime) {
+  SimbodyRunOptions simbody;
+  simbody.accuracy = kAccuracy;
+  simbody.output_intervals = 3;
+  const AndrewsTrajectory a = RunAndrewsSimbody(AndrewsParameters{}, simbody);
+  IdaRunOptions ida;
+  ida.rtol = kAccuracy;
+  ida.atol = kAccuracy;
+  ida.output_intervals = 3;
+  const AndrewsTrajectory b = RunAndrewsIda(AndrewsParameters{}, ida);
+  ASSERT_DOUBLE_EQ(a.time.back(), kAndrewsEndTime);
+  ASSERT_DOUBLE_EQ(b.time.back(), kAndrewsEndTime);
+
+  const AndrewsAgreement ab = CompareAndrewsAtEnd(a, b);
+  EXPECT_LT(ab.angle_rel, kAngleRel) << "worst angle index " << ab.worst_angle;
+  EXPECT_LT(ab.rate_rel_norm, kRateRel);
+  for (const AndrewsTrajectory* run : {&a, &b}) {
+    const AndrewsAgreement ref = CompareAndrewsToReference(*run);
+    EXPECT_LT(ref.angle_rel, kAngleRel) << run->method;
+    EXPECT_LT(ref.rate_rel_norm, kRateRel) << run->method;
+  }
+}
+
+}  // namespace
+}  // namespace tiplab::validation
