@@ -19,6 +19,8 @@ Action AddValidateCommand(CLI::App& app) {
     std::vector<double> accuracies{1e-10};
     int intervals = 300;
     bool no_cpodes = false;
+    bool no_cvode = false;
+    double projection_threshold = 0.0;
   };
   auto args = std::make_shared<Args>();
   andrews->add_option("--out", args->out, "output directory")->required();
@@ -29,12 +31,19 @@ Action AddValidateCommand(CLI::App& app) {
   andrews->add_option("--intervals", args->intervals, "output intervals over [0, 0.03] s")
       ->check(CLI::Range(1, 100000));
   andrews->add_flag("--no-cpodes", args->no_cpodes, "skip the Simbody CPodes run");
+  andrews->add_flag("--no-cvode", args->no_cvode, "skip the CVODE run of the equations");
+  andrews->add_option("--projection-threshold", args->projection_threshold,
+                      "IDA run: project onto the constraints at outputs where |g| exceeds this (m); "
+                      "0: the accuracy")
+      ->check(CLI::NonNegativeNumber);
   return [andrews, args]() -> int {
     if (!andrews->parsed()) return -1;
     validation::AndrewsValidationOptions options;
     options.accuracies = args->accuracies;
     options.output_intervals = args->intervals;
     options.run_cpodes = !args->no_cpodes;
+    options.run_cvode = !args->no_cvode;
+    options.projection_threshold = args->projection_threshold;
     const validation::AndrewsValidationResult result =
         validation::RunAndrewsValidation(validation::AndrewsParameters{}, options);
     std::cout << validation::WriteAndrewsReport(result, args->out);

@@ -3,6 +3,7 @@
 # own so the Simbody and tiplab_sundials dependencies stay off the core tiplab library.
 add_library(tiplab_validation STATIC
   andrews_compare.cpp
+  andrews_cvode.cpp
   andrews_equations.cpp
   andrews_ida.cpp
   andrews_report.cpp

@@ -57,6 +57,7 @@ AndrewsTrajectory RunAndrewsIda(const AndrewsParameters& p, const IdaRunOptions&
   opt.atol = options.atol;
   opt.differential_id.assign(kSize, 1.0);
   for (int i = kLambda; i < kSize; ++i) opt.differential_id[i] = 0.0;
+  opt.suppress_algebraic_error = true;  // lambda: see andrews_ida.h
   sundials::IdaDae solver(
       kSize,
       [&p](double, const double* y, const double* yp, double* r) { Index1Residual(p, y, yp, r); },

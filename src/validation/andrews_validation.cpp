@@ -1,6 +1,7 @@
 #include "validation/andrews_validation.h"
 
 #include "validation/andrews_compare.h"
+#include "validation/andrews_cvode.h"
 #include "validation/andrews_equations.h"
 #include "validation/andrews_ida.h"
 #include "validation/andrews_simbody.h"
@@ -27,10 +28,19 @@ AndrewsValidationResult RunAndrewsValidation(const AndrewsParameters& p,
       simbody.integrator = SimbodyIntegratorKind::kCPodesBdf;
       c.runs.push_back(RunAndrewsSimbody(p, simbody));
     }
+    if (options.run_cvode) {
+      CvodeRunOptions cvode;
+      cvode.rtol = accuracy;
+      cvode.atol = accuracy;
+      cvode.output_intervals = options.output_intervals;
+      c.runs.push_back(RunAndrewsCvode(p, cvode));
+    }
     IdaRunOptions ida;
     ida.rtol = accuracy;
     ida.atol = accuracy;
     ida.output_intervals = options.output_intervals;
+    ida.projection_threshold =
+        options.projection_threshold > 0.0 ? options.projection_threshold : accuracy;
     c.runs.push_back(RunAndrewsIda(p, ida));
     for (AndrewsTrajectory& run : c.runs) run.max_constraint_error = CalcMaxConstraintError(p, run);
     result.cases.push_back(std::move(c));

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "validation/andrews_compare.h"
+#include "validation/andrews_cvode.h"
 #include "validation/andrews_ida.h"
 #include "validation/andrews_reference.h"
 #include "validation/andrews_simbody.h"
@@ -50,6 +51,20 @@ TEST(AndrewsAgreementTest, SimbodyAndPublishedDaeAgreeAtEndTime) {
     EXPECT_LT(ref.angle_rel, kAngleRel) << run->method;
     EXPECT_LT(ref.rate_rel_norm, kRateRel) << run->method;
   }
+}
+
+TEST(AndrewsAgreementTest, ProjectedCvodeMatchesReferenceAndKeepsConstraints) {
+  CvodeRunOptions cvode;
+  cvode.rtol = kAccuracy;
+  cvode.atol = kAccuracy;
+  cvode.output_intervals = 3;
+  const AndrewsTrajectory run = RunAndrewsCvode(AndrewsParameters{}, cvode);
+  const AndrewsAgreement ref = CompareAndrewsToReference(run);
+  EXPECT_LT(ref.angle_rel, kAngleRel);
+  EXPECT_LT(ref.rate_rel_norm, kRateRel);
+  EXPECT_GT(run.projections, 0);
+  // Projection after every step holds the loop closures to rounding level.
+  EXPECT_LT(CalcMaxConstraintError(AndrewsParameters{}, run), 1e-14);
 }
 
 }  // namespace
