@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 
-#include <chrono>
 #include <vector>
 
 #include "sundials/cvode_bdf.h"
@@ -62,7 +61,7 @@ AndrewsTrajectory RunAndrewsCvode(const AndrewsParameters& p, const CvodeRunOpti
   out.method = "cvode-bdf-projected";
   out.accuracy = options.rtol;
   out.time = MakeOutputTimes(options.end_time, options.output_intervals);
-  const auto start = std::chrono::steady_clock::now();
+  const RunTimer timer;
   solver.Initialize(0.0, x.data());
   for (double t : out.time) {
     if (t > 0.0) solver.AdvanceTo(t, x.data());
@@ -74,7 +73,7 @@ AndrewsTrajectory RunAndrewsCvode(const AndrewsParameters& p, const CvodeRunOpti
     out.q.push_back(q);
     out.v.push_back(v);
   }
-  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timer.Stop(out);
   const sundials::SolverStats s = solver.stats();
   out.steps = s.steps;
   out.rhs_evaluations = s.rhs_evaluations + s.jacobian_rhs_evaluations;

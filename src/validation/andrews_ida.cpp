@@ -2,7 +2,6 @@
 
 #include <Eigen/Dense>
 
-#include <chrono>
 #include <vector>
 
 #include "sundials/ida_dae.h"
@@ -73,7 +72,7 @@ AndrewsTrajectory RunAndrewsIda(const AndrewsParameters& p, const IdaRunOptions&
   out.accuracy = options.rtol;
   out.time = MakeOutputTimes(options.end_time, options.output_intervals);
   long steps = 0, evaluations = 0;
-  const auto start = std::chrono::steady_clock::now();
+  const RunTimer timer;
   solver.Initialize(0.0, y.data(), yp.data());
   for (double t : out.time) {
     if (t > 0.0) {
@@ -98,7 +97,7 @@ AndrewsTrajectory RunAndrewsIda(const AndrewsParameters& p, const IdaRunOptions&
     out.q.push_back(qa);
     out.v.push_back(va);
   }
-  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timer.Stop(out);
   const sundials::SolverStats s = solver.stats();
   out.steps = steps + s.steps;
   out.rhs_evaluations = evaluations + s.rhs_evaluations + s.jacobian_rhs_evaluations;

@@ -57,6 +57,7 @@ nlohmann::json RunJson(const AndrewsTrajectory& run) {
           {"rhs_evaluations", run.rhs_evaluations},
           {"projections", run.projections},
           {"wall_time_s", run.wall_time},
+          {"cpu_time_s", run.cpu_time},
           {"max_constraint_error_m", run.max_constraint_error},
           {"vs_reference", AgreementJson(CompareAndrewsToReference(run))}};
 }
@@ -93,14 +94,14 @@ std::string WriteAndrewsReport(const AndrewsValidationResult& result,
     nlohmann::json jc;
     jc["accuracy"] = c.accuracy;
     md += fmt::format("## Accuracy {:.0e}\n\n", c.accuracy);
-    md += "| method | steps | rhs evals | projections | wall time (s) | max abs g(q) (m) |\n"
-          "|---|---|---|---|---|---|\n";
+    md += "| method | steps | rhs evals | projections | wall time (s) | CPU time (s) | "
+          "max abs g(q) (m) |\n|---|---|---|---|---|---|---|\n";
     for (const AndrewsTrajectory& run : c.runs) {
       WriteCsv(run, dir / CsvName(run));
       jc["runs"].push_back(RunJson(run));
-      md += fmt::format("| {} | {} | {} | {} | {:.4f} | {:.1e} |\n", run.method, run.steps,
-                        run.rhs_evaluations, run.projections, run.wall_time,
-                        run.max_constraint_error);
+      md += fmt::format("| {} | {} | {} | {} | {:.4f} | {:.4f} | {:.1e} |\n", run.method,
+                        run.steps, run.rhs_evaluations, run.projections, run.wall_time,
+                        run.cpu_time, run.max_constraint_error);
     }
     md += "\n| comparison | angles | rates (norm) | rates (component) |\n|---|---|---|---|\n";
     const AndrewsTrajectory& ida = c.runs.back();

@@ -3,7 +3,6 @@
 #include <Simbody.h>
 
 #include <array>
-#include <chrono>
 #include <memory>
 #include <stdexcept>
 
@@ -117,7 +116,7 @@ AndrewsTrajectory RunAndrewsSimbody(const AndrewsParameters& p, const SimbodyRun
                    : "simbody-cpodes-bdf";
   out.accuracy = options.accuracy;
   out.time = MakeOutputTimes(options.end_time, options.output_intervals);
-  const auto start = std::chrono::steady_clock::now();
+  const RunTimer timer;
   integ->initialize(initial);
   for (double t : out.time) {
     // stepTo also returns at the start of a continuous interval (right after initialize).
@@ -125,7 +124,7 @@ AndrewsTrajectory RunAndrewsSimbody(const AndrewsParameters& p, const SimbodyRun
     out.q.push_back(model.GetQ(integ->getState()));
     out.v.push_back(model.GetU(integ->getState()));
   }
-  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timer.Stop(out);
   out.steps = integ->getNumStepsTaken();
   out.rhs_evaluations = integ->getNumRealizations();
   return out;

@@ -10,4 +10,12 @@ std::vector<double> MakeOutputTimes(double end_time, int intervals) {
   return times;
 }
 
+RunTimer::RunTimer() : wall_start_(std::chrono::steady_clock::now()), cpu_start_(std::clock()) {}
+
+void RunTimer::Stop(AndrewsTrajectory& run) const {
+  run.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  run.cpu_time = static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
+}
+
 }  // namespace tiplab::validation

@@ -1,6 +1,8 @@
 // A solution of Andrews' squeezing mechanism sampled at output times, with the cost of the run.
 #pragma once
 
+#include <chrono>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -19,9 +21,22 @@ struct AndrewsTrajectory {
   long projections = 0;            // state projections onto the constraints (IDA only)
   double max_constraint_error = 0.0;  // max over outputs of |g(q)|_inf, m
   double wall_time = 0.0;          // s, integration only (model building excluded)
+  double cpu_time = 0.0;           // s, process CPU time of the same span (robust to load)
 };
 
 // Output times 0, T/n, ..., T.
 std::vector<double> MakeOutputTimes(double end_time, int intervals);
+
+// Measures wall and CPU time from construction to Stop().
+class RunTimer {
+ public:
+  RunTimer();
+  // Writes the elapsed times into run.wall_time and run.cpu_time.
+  void Stop(AndrewsTrajectory& run) const;
+
+ private:
+  std::chrono::steady_clock::time_point wall_start_;
+  std::clock_t cpu_start_;
+};
 
 }  // namespace tiplab::validation
