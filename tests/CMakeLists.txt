@@ -37,5 +37,6 @@ set_tests_properties(sundials_exports PROPERTIES LABELS quick)
 # Andrews' squeezing mechanism: the published equations, and the Simbody model against them.
 tiplab_add_test(validation_tests quick
   validation/andrews_agreement_test.cpp
-  validation/andrews_equations_test.cpp)
+  validation/andrews_equations_test.cpp
+  validation/andrews_report_test.cpp)
 target_link_libraries(validation_tests PRIVATE tiplab_validation)
