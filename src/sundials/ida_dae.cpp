@@ -1,6 +1,7 @@
 #include "sundials/ida_dae.h"
 
 #include <ida/ida.h>
+#include <ida/ida_ls.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -41,6 +42,14 @@ struct IdaDae::Impl {
     auto* self = static_cast<Impl*>(data);
     return self->guard.Run([&] {
       self->residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+    });
+  }
+  static int Jac(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix j,
+                 void* data, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    return self->guard.Run([&] {
+      self->options.jacobian(t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
+                             N_VGetArrayPointer(r), SUNDenseMatrix_Data(j));
     });
   }
   static void Error(int, const char*, const char* function, char* msg, void* data) {
@@ -111,6 +120,7 @@ IdaDae::IdaDae(int n, ResidualFn residual, Options options) : impl_(std::make_un
   m.jac = SUNDenseMatrix(n, n, m.ctx);
   m.ls = SUNLinSol_Dense(m.y, m.jac, m.ctx);
   m.Check(IDASetLinearSolver(m.mem, m.ls, m.jac), "IDASetLinearSolver");
+  if (m.options.jacobian) m.Check(IDASetJacFn(m.mem, &Impl::Jac), "IDASetJacFn");
   m.Check(IDASetMaxNumSteps(m.mem, m.options.max_steps), "IDASetMaxNumSteps");
   m.Check(IDASetMaxOrd(m.mem, m.options.max_order), "IDASetMaxOrd");
   if (m.options.initial_step > 0.0) {

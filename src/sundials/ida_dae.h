@@ -1,6 +1,6 @@
 // IDA's variable-order BDF method for implicit DAEs F(t, y, y') = 0, behind a header without
-// SUNDIALS types. Newton iteration with a dense direct linear solver and a difference-quotient
-// Jacobian dF/dy + cj dF/dy'.
+// SUNDIALS types. Newton iteration with a dense direct linear solver; the iteration matrix
+// dF/dy + cj dF/dy' is a difference quotient unless a callback is given.
 //
 // Callbacks receive plain arrays of length n. A callback that throws stops the integration; the
 // exception is rethrown from the call that was running. One object per thread.
@@ -21,6 +21,9 @@ class TIPLAB_SUNDIALS_API IdaDae {
   // r = F(t, y, yp).
   using ResidualFn =
       std::function<void(double t, const double* y, const double* yp, double* r)>;
+  // jac(i, j) = dF_i/dy_j + cj dF_i/dyp_j, stored column-major in jac[i + j*n]; r = F(t, y, yp).
+  using JacobianFn = std::function<void(double t, double cj, const double* y, const double* yp,
+                                        const double* r, double* jac)>;
 
   struct Options {
     double rtol = 1e-6;                   // relative tolerance
@@ -35,6 +38,7 @@ class TIPLAB_SUNDIALS_API IdaDae {
     int max_order = 5;                    // BDF order limit, 1..5
     double initial_step = 0.0;            // 0: IDA's estimate
     double max_step = 0.0;                // 0: unlimited
+    JacobianFn jacobian;                  // empty: difference-quotient iteration matrix
   };
 
   IdaDae(int n, ResidualFn residual, Options options);

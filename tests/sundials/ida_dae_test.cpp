@@ -56,6 +56,27 @@ TEST(IdaDaeTest, CalcConsistentInitialValuesRepairsAlgebraicPart) {
   EXPECT_NEAR(y[1], 4.0 * std::exp(-kRate), 1e-6);
 }
 
+TEST(IdaDaeTest, UserJacobianGivesSameSolution) {
+  IdaDae::Options opt = TightOptions();
+  opt.jacobian = [](double, double cj, const double* y, const double*, const double*,
+                    double* jac) {
+    jac[0] = cj + kRate;   // dr0/dy0 + cj dr0/dyp0
+    jac[1] = -2.0 * y[0];  // dr1/dy0
+    jac[2] = 0.0;          // dr0/dy1
+    jac[3] = 1.0;          // dr1/dy1
+  };
+  IdaDae solver(2, DecayResidual(), opt);
+  const double y0[2] = {1.0, 1.0};
+  const double yp0[2] = {-kRate, -2.0 * kRate};
+  solver.Initialize(0.0, y0, yp0);
+  double y[2], yp[2];
+  solver.AdvanceTo(1.0, y, yp);
+  EXPECT_NEAR(y[0], std::exp(-kRate), kGlobalErr);
+  EXPECT_NEAR(y[1], std::exp(-2.0 * kRate), kGlobalErr);
+  EXPECT_EQ(solver.stats().jacobian_rhs_evaluations, 0);
+  EXPECT_GT(solver.stats().jacobian_evaluations, 0);
+}
+
 TEST(IdaDaeTest, SuppressWithoutIdIsAnError) {
   IdaDae::Options opt;
   opt.suppress_algebraic_error = true;
