@@ -33,8 +33,8 @@ Action AddValidateCommand(CLI::App& app) {
   andrews->add_flag("--no-cpodes", args->no_cpodes, "skip the Simbody CPodes run");
   andrews->add_flag("--no-cvode", args->no_cvode, "skip the CVODE run of the equations");
   andrews->add_option("--projection-threshold", args->projection_threshold,
-                      "IDA run: project onto the constraints at outputs where |g| exceeds this (m); "
-                      "0: the accuracy")
+                      "IDA run: project onto the constraints at outputs where |g| exceeds "
+                      "this (m); 0: the accuracy")
       ->check(CLI::NonNegativeNumber);
   return [andrews, args]() -> int {
     if (!andrews->parsed()) return -1;

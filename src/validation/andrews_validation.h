@@ -21,8 +21,8 @@ struct AndrewsValidationOptions {
 
 struct AndrewsCase {
   double accuracy = 0.0;
-  std::vector<AndrewsTrajectory> runs;  // simbody-rk-merson, [simbody-cpodes-bdf], [cvode-bdf-projected],
-                                        // ida-index1-projected (last)
+  // simbody-rk-merson, [simbody-cpodes-bdf], [cvode-bdf-projected], ida-index1-projected (last)
+  std::vector<AndrewsTrajectory> runs;
 };
 
 struct AndrewsValidationResult {

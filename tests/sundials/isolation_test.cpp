@@ -40,6 +40,7 @@ double SimbodyOscillatorAngle() {
   body.setOneQ(state, 0, kQ0);
   SimTK::CPodesIntegrator integ(system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
   integ.setAccuracy(1e-10);
+  integ.setInternalStepLimit(100000);  // the default (500 per call) prints mxstep errors
   integ.initialize(state);
   // The first stepTo after initialize() returns at once (start of a continuous interval).
   while (integ.getTime() < kEndTime) integ.stepTo(kEndTime);
