@@ -8,6 +8,8 @@ add_library(tiplab_validation STATIC
   andrews_ida.cpp
   andrews_report.cpp
   andrews_simbody.cpp
+  andrews_simbody_cvode.cpp
+  andrews_simbody_model.cpp
   andrews_trajectory.cpp
   andrews_validation.cpp
 )

@@ -10,11 +10,13 @@
 
 namespace tiplab::validation {
 
-enum class SimbodyIntegratorKind { kRungeKuttaMerson, kCPodesBdf };
+// kIsolatedCvodeBdf: tiplab_sundials::CvodeBdf drives the Simbody system (state y = (q, u),
+// y' from realize(Acceleration)) with Simbody's projectQ/projectU as CVODE's projection.
+enum class SimbodyIntegratorKind { kRungeKuttaMerson, kCPodesBdf, kIsolatedCvodeBdf };
 
 struct SimbodyRunOptions {
   SimbodyIntegratorKind integrator = SimbodyIntegratorKind::kRungeKuttaMerson;
-  double accuracy = 1e-10;   // Integrator::setAccuracy
+  double accuracy = 1e-10;   // Integrator::setAccuracy; CVODE rtol = atol
   double end_time = kAndrewsEndTime;
   int output_intervals = 300;
 };

@@ -29,6 +29,10 @@ AndrewsValidationResult RunAndrewsValidation(const AndrewsParameters& p,
       c.runs.push_back(RunAndrewsSimbody(p, simbody));
     }
     if (options.run_cvode) {
+      simbody.integrator = SimbodyIntegratorKind::kIsolatedCvodeBdf;
+      c.runs.push_back(RunAndrewsSimbody(p, simbody));
+    }
+    if (options.run_cvode) {
       CvodeRunOptions cvode;
       cvode.rtol = accuracy;
       cvode.atol = accuracy;

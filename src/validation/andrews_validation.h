@@ -14,14 +14,15 @@ struct AndrewsValidationOptions {
   std::vector<double> accuracies = {1e-10};  // Simbody accuracy = IDA rtol = IDA atol
   int output_intervals = 300;                // samples of each time series over [0, 0.03]
   bool run_cpodes = true;                    // also integrate the Simbody model with CPodes
-  bool run_cvode = true;                     // also integrate the equations with CVODE
+  bool run_cvode = true;                     // also run the isolated CVODE (model, equations)
   // IDA run: |g|_inf (m) above which the state is projected at an output; 0: the accuracy.
   double projection_threshold = 0.0;
 };
 
 struct AndrewsCase {
   double accuracy = 0.0;
-  // simbody-rk-merson, [simbody-cpodes-bdf], [cvode-bdf-projected], ida-index1-projected (last)
+  // simbody-rk-merson, [simbody-cpodes-bdf], [simbody-isolated-cvode], [cvode-bdf-projected],
+  // ida-index1-projected (last)
   std::vector<AndrewsTrajectory> runs;
 };
 

@@ -53,6 +53,18 @@ TEST(AndrewsAgreementTest, SimbodyAndPublishedDaeAgreeAtEndTime) {
   }
 }
 
+TEST(AndrewsAgreementTest, SimbodyModelDrivenByIsolatedCvodeMatchesReference) {
+  SimbodyRunOptions simbody;
+  simbody.integrator = SimbodyIntegratorKind::kIsolatedCvodeBdf;
+  simbody.accuracy = kAccuracy;
+  simbody.output_intervals = 3;
+  const AndrewsTrajectory run = RunAndrewsSimbody(AndrewsParameters{}, simbody);
+  const AndrewsAgreement ref = CompareAndrewsToReference(run);
+  EXPECT_LT(ref.angle_rel, kAngleRel);
+  EXPECT_LT(ref.rate_rel_norm, kRateRel);
+  EXPECT_GT(run.projections, 0);
+}
+
 TEST(AndrewsAgreementTest, ProjectedCvodeMatchesReferenceAndKeepsConstraints) {
   CvodeRunOptions cvode;
   cvode.rtol = kAccuracy;
