@@ -37,12 +37,12 @@ TEST(AndrewsReportTest, WritesSeriesAndSummary) {
   ASSERT_TRUE(json_file) << "missing JSON";
   const nlohmann::json json = nlohmann::json::parse(json_file);
   const nlohmann::json& runs = json.at("cases").at(0).at("runs");
-  ASSERT_EQ(runs.size(), 3u);  // RK-Merson, CVODE, IDA
+  ASSERT_EQ(runs.size(), 4u);  // RK-Merson, Simbody model by CVODE, equations by CVODE, IDA
   for (const nlohmann::json& run : runs) {
     EXPECT_GT(run.at("steps").get<long>(), 0) << run.at("method");
     EXPECT_LT(run.at("vs_reference").at("angle_rel").get<double>(), 1e-3) << run.at("method");
   }
-  EXPECT_EQ(json.at("cases").at(0).at("agreement").size(), 2u);
+  EXPECT_EQ(json.at("cases").at(0).at("agreement").size(), 3u);  // each against IDA
 }
 
 }  // namespace
