@@ -75,7 +75,7 @@ AndrewsTrajectory RunAndrewsSimbodyWithCvode(const AndrewsParameters& p,
                                              const SimbodyRunOptions& options) {
   AndrewsSimbodyModel model(p);
   const SimTK::State initial = model.MakeInitialState();
-  // Constraint accuracy of the projection: that of the Simbody integrators (setConstraintTolerance).
+  // Projection accuracy: as the Simbody integrators (setConstraintTolerance = accuracy).
   SimbodyOdeAdapter ode(model.system, initial, options.accuracy);
   sundials::CvodeBdf::Options opt;
   opt.rtol = options.accuracy;
