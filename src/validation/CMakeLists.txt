@@ -6,6 +6,7 @@ add_library(tiplab_validation STATIC
   andrews_cvode.cpp
   andrews_equations.cpp
   andrews_ida.cpp
+  andrews_ida_ggl.cpp
   andrews_report.cpp
   andrews_simbody.cpp
   andrews_simbody_cvode.cpp

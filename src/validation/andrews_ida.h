@@ -7,9 +7,7 @@
 // accuracy). The index-1 form lets g and G v drift; at every output time where |g|_inf exceeds
 // projection_threshold, q is projected onto g = 0 and v onto G v = 0 (minimum-norm corrections)
 // and IDA restarts there, so the output grid is part of the method.
-//
-// (The stabilised index-2 GGL form with IDA's difference-quotient Jacobian failed with
-// IDA_CONV_FAIL at tolerances <= 1e-8; see docs/validation.md.)
+// The drift-free index-2 alternative is andrews_ida_ggl.h.
 #pragma once
 
 #include "validation/andrews_parameters.h"

@@ -104,12 +104,12 @@ std::string WriteAndrewsReport(const AndrewsValidationResult& result,
                         run.cpu_time, run.max_constraint_error);
     }
     md += "\n| comparison | angles | rates (norm) | rates (component) |\n|---|---|---|---|\n";
-    const AndrewsTrajectory& ida = c.runs.back();
+    const AndrewsTrajectory& dae = c.runs.back();
     for (std::size_t i = 0; i + 1 < c.runs.size(); ++i) {
-      const AndrewsAgreement a = CompareAndrewsAtEnd(c.runs[i], ida);
-      jc["agreement"].push_back({{"a", c.runs[i].method}, {"b", ida.method},
+      const AndrewsAgreement a = CompareAndrewsAtEnd(c.runs[i], dae);
+      jc["agreement"].push_back({{"a", c.runs[i].method}, {"b", dae.method},
                                  {"at", AgreementJson(a)}});
-      md += AgreementRow(c.runs[i].method + " vs " + ida.method, a);
+      md += AgreementRow(c.runs[i].method + " vs " + dae.method, a);
     }
     for (const AndrewsTrajectory& run : c.runs) {
       md += AgreementRow(run.method + " vs reference", CompareAndrewsToReference(run));

@@ -4,6 +4,7 @@
 #include "validation/andrews_cvode.h"
 #include "validation/andrews_equations.h"
 #include "validation/andrews_ida.h"
+#include "validation/andrews_ida_ggl.h"
 #include "validation/andrews_simbody.h"
 
 namespace tiplab::validation {
@@ -46,6 +47,11 @@ AndrewsValidationResult RunAndrewsValidation(const AndrewsParameters& p,
     ida.projection_threshold =
         options.projection_threshold > 0.0 ? options.projection_threshold : accuracy;
     c.runs.push_back(RunAndrewsIda(p, ida));
+    IdaGglRunOptions ggl;
+    ggl.rtol = accuracy;
+    ggl.atol = accuracy;
+    ggl.output_intervals = options.output_intervals;
+    c.runs.push_back(RunAndrewsIdaGgl(p, ggl));
     for (AndrewsTrajectory& run : c.runs) run.max_constraint_error = CalcMaxConstraintError(p, run);
     result.cases.push_back(std::move(c));
   }

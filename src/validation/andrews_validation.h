@@ -22,7 +22,7 @@ struct AndrewsValidationOptions {
 struct AndrewsCase {
   double accuracy = 0.0;
   // simbody-rk-merson, [simbody-cpodes-bdf], [simbody-isolated-cvode], [cvode-bdf-projected],
-  // ida-index1-projected (last)
+  // ida-index1-projected, ida-ggl-index2 (last: the reference of the pairwise comparisons)
   std::vector<AndrewsTrajectory> runs;
 };
 

@@ -8,6 +8,7 @@
 #include "validation/andrews_compare.h"
 #include "validation/andrews_cvode.h"
 #include "validation/andrews_ida.h"
+#include "validation/andrews_ida_ggl.h"
 #include "validation/andrews_reference.h"
 #include "validation/andrews_simbody.h"
 
@@ -40,13 +41,19 @@ TEST(AndrewsAgreementTest, SimbodyAndPublishedDaeAgreeAtEndTime) {
   ida.atol = kAccuracy;
   ida.output_intervals = 3;
   const AndrewsTrajectory b = RunAndrewsIda(AndrewsParameters{}, ida);
+  IdaGglRunOptions ggl;
+  ggl.rtol = kAccuracy;
+  ggl.atol = kAccuracy;
+  ggl.output_intervals = 3;
+  const AndrewsTrajectory c = RunAndrewsIdaGgl(AndrewsParameters{}, ggl);
   ASSERT_DOUBLE_EQ(a.time.back(), kAndrewsEndTime);
-  ASSERT_DOUBLE_EQ(b.time.back(), kAndrewsEndTime);
 
-  const AndrewsAgreement ab = CompareAndrewsAtEnd(a, b);
-  EXPECT_LT(ab.angle_rel, kAngleRel) << "worst angle index " << ab.worst_angle;
-  EXPECT_LT(ab.rate_rel_norm, kRateRel);
-  for (const AndrewsTrajectory* run : {&a, &b}) {
+  for (const AndrewsTrajectory* dae : {&b, &c}) {
+    const AndrewsAgreement ab = CompareAndrewsAtEnd(a, *dae);
+    EXPECT_LT(ab.angle_rel, kAngleRel) << dae->method << ", worst angle " << ab.worst_angle;
+    EXPECT_LT(ab.rate_rel_norm, kRateRel) << dae->method;
+  }
+  for (const AndrewsTrajectory* run : {&a, &b, &c}) {
     const AndrewsAgreement ref = CompareAndrewsToReference(*run);
     EXPECT_LT(ref.angle_rel, kAngleRel) << run->method;
     EXPECT_LT(ref.rate_rel_norm, kRateRel) << run->method;

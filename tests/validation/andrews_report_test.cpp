@@ -22,7 +22,7 @@ TEST(AndrewsReportTest, WritesSeriesAndSummary) {
       std::filesystem::path(TIPLAB_BINARY_DIR) / "test-output" / "andrews_report_test";
   std::filesystem::remove_all(dir);
   const std::string md = WriteAndrewsReport(result, dir);
-  EXPECT_NE(md.find("simbody-rk-merson vs ida-index1-projected"), std::string::npos);
+  EXPECT_NE(md.find("simbody-rk-merson vs ida-ggl-index2"), std::string::npos);
 
   std::ifstream csv(dir / "andrews_simbody-rk-merson_1e-06.csv");
   ASSERT_TRUE(csv) << "missing CSV";
@@ -37,12 +37,13 @@ TEST(AndrewsReportTest, WritesSeriesAndSummary) {
   ASSERT_TRUE(json_file) << "missing JSON";
   const nlohmann::json json = nlohmann::json::parse(json_file);
   const nlohmann::json& runs = json.at("cases").at(0).at("runs");
-  ASSERT_EQ(runs.size(), 4u);  // RK-Merson, Simbody model by CVODE, equations by CVODE, IDA
+  // RK-Merson, Simbody model by CVODE, equations by CVODE, IDA index-1, IDA GGL
+  ASSERT_EQ(runs.size(), 5u);
   for (const nlohmann::json& run : runs) {
     EXPECT_GT(run.at("steps").get<long>(), 0) << run.at("method");
     EXPECT_LT(run.at("vs_reference").at("angle_rel").get<double>(), 1e-3) << run.at("method");
   }
-  EXPECT_EQ(json.at("cases").at(0).at("agreement").size(), 3u);  // each against IDA
+  EXPECT_EQ(json.at("cases").at(0).at("agreement").size(), 4u);  // each against IDA GGL
 }
 
 }  // namespace
