@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 tools/plot_andrews.py DIR ACCURACY
   (e.g. DIR=build/andrews-study ACCURACY=1e-10; run with /usr/bin/python3, which has matplotlib)
 Writes DIR/andrews_angles_<ACCURACY>.png (the seven angles of the Simbody RK-Merson run) and
-DIR/andrews_difference_<ACCURACY>.png (|Simbody - IDA| per angle over time, log scale).
+DIR/andrews_difference_<ACCURACY>.png (|Simbody - IDA GGL| per angle over time, log scale).
 """
 import sys
 from pathlib import Path
@@ -23,7 +23,7 @@ def main() -> None:
         sys.exit(__doc__)
     out, acc = Path(sys.argv[1]), sys.argv[2]
     simbody = pd.read_csv(out / f"andrews_simbody-rk-merson_{acc}.csv")
-    ida = pd.read_csv(out / f"andrews_ida-index1-projected_{acc}.csv")
+    ida = pd.read_csv(out / f"andrews_ida-ggl-index2_{acc}.csv")
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for n in NAMES:
@@ -39,7 +39,7 @@ def main() -> None:
         diff = (simbody[f"q_{n}"] - ida[f"q_{n}"]).abs()
         ax.semilogy(simbody["t"] * 1e3, diff.clip(lower=1e-17), label=n)
     ax.set(xlabel="t (ms)", ylabel="|q_Simbody - q_IDA| (rad)",
-           title=f"Simbody vs published DAE (IDA), accuracy {acc}")
+           title=f"Simbody vs published DAE (IDA, GGL form), accuracy {acc}")
     ax.legend(ncol=4, fontsize=8)
     fig.tight_layout()
     fig.savefig(out / f"andrews_difference_{acc}.png", dpi=120)
