@@ -57,3 +57,25 @@ add_test(NAME GnuParallel.ShardedSweepMergesToTheSingleRun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gnu_parallel_test.sh $<TARGET_FILE:tiplab_cli>
           ${CMAKE_CURRENT_SOURCE_DIR}/experiments/data/tiny_experiment.yaml)
 set_tests_properties(GnuParallel.ShardedSweepMergesToTheSingleRun PROPERTIES LABELS full TIMEOUT 300)
+  kinematics/cylinder_joint_test.cpp)
+
+# tiplab_sundials: solver unit tests, the one-process isolation test (built with either library
+# first on the link line) and the exported-symbol check.
+tiplab_add_test(sundials_tests quick
+  sundials/cvode_bdf_test.cpp
+  sundials/ida_dae_test.cpp)
+target_link_libraries(sundials_tests PRIVATE tiplab_sundials)
+tiplab_add_test(sundials_isolation_sundials_first quick sundials/isolation_test.cpp)
+target_link_libraries(sundials_isolation_sundials_first PRIVATE tiplab_sundials tiplab_simbody)
+tiplab_add_test(sundials_isolation_simbody_first quick sundials/isolation_test.cpp)
+target_link_libraries(sundials_isolation_simbody_first PRIVATE tiplab_simbody tiplab_sundials)
+add_test(NAME sundials_exports
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sundials/check_exports.sh $<TARGET_FILE:tiplab_sundials>)
+set_tests_properties(sundials_exports PROPERTIES LABELS quick)
+
+# Andrews' squeezing mechanism: the published equations, and the Simbody model against them.
+tiplab_add_test(validation_tests quick
+  validation/andrews_agreement_test.cpp
+  validation/andrews_equations_test.cpp
+  validation/andrews_report_test.cpp)
+target_link_libraries(validation_tests PRIVATE tiplab_validation)

@@ -15,5 +15,6 @@ Action AddSimulateCommand(CLI::App& app);
 Action AddRunCommand(CLI::App& app);
 Action AddMergeCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);
+Action AddValidateCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   actions.push_back(tiplab::cli::AddRunCommand(app));
   actions.push_back(tiplab::cli::AddMergeCommand(app));
   actions.push_back(tiplab::cli::AddReportCommand(app));
+  actions.push_back(tiplab::cli::AddValidateCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,5 +3,6 @@ target_sources(tiplab_cli PRIVATE
   cli/check_command.cpp
   cli/experiment_commands.cpp
   cli/simulate_command.cpp
+  cli/validate_command.cpp
 )
 
