@@ -57,7 +57,6 @@ add_test(NAME GnuParallel.ShardedSweepMergesToTheSingleRun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gnu_parallel_test.sh $<TARGET_FILE:tiplab_cli>
           ${CMAKE_CURRENT_SOURCE_DIR}/experiments/data/tiny_experiment.yaml)
 set_tests_properties(GnuParallel.ShardedSweepMergesToTheSingleRun PROPERTIES LABELS full TIMEOUT 300)
-  kinematics/cylinder_joint_test.cpp)
 
 # tiplab_sundials: solver unit tests, the one-process isolation test (built with either library
 # first on the link line) and the exported-symbol check.
