@@ -78,3 +78,11 @@ tiplab_add_test(validation_tests quick
   validation/andrews_equations_test.cpp
   validation/andrews_report_test.cpp)
 target_link_libraries(validation_tests PRIVATE tiplab_validation)
+add_test(NAME Results.CommittedTablesAreCurrent
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/results_current_test.sh $<TARGET_FILE:tiplab_cli>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(Results.CommittedTablesAreCurrent PROPERTIES LABELS full TIMEOUT 900)
+# Every bundled model and experiment file loads and every case resolves.
+add_test(NAME Bundled.ModelsAndExperimentsValidate
+  COMMAND sh -c "$<TARGET_FILE:tiplab_cli> check ${PROJECT_SOURCE_DIR}/models/*.yaml ${PROJECT_SOURCE_DIR}/experiments/*.yaml")
+set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quick)
