@@ -5,3 +5,8 @@ find_package(benchmark REQUIRED)
 add_executable(estimator_benchmark estimator_benchmark.cpp)
 target_link_libraries(estimator_benchmark PRIVATE tiplab benchmark::benchmark tiplab_warnings)
 target_compile_definitions(estimator_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Self-timing experiment: real-time factor of the ground truth per drive mode and integrator.
+add_executable(ground_truth_benchmark ground_truth_benchmark.cpp)
+target_link_libraries(ground_truth_benchmark PRIVATE tiplab tiplab_warnings)
+target_compile_definitions(ground_truth_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

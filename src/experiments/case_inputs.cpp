@@ -33,6 +33,10 @@ YamlMap MapOf(const YAML::Node& node, const std::string& name, const std::string
 
 }  // namespace
 
+std::uint64_t CaseSeed(const ExperimentSpec& e, const CaseId& id) {
+  return DeriveSeed(e.seed_base, static_cast<std::uint64_t>(id.seed));
+}
+
 CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
   CaseInputs c;
   c.id = id;
@@ -79,7 +83,7 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
     r.params.sample_period = 1.0 / c.sensors.sample_rate;
     c.estimators.push_back(r);
   }
-  c.seed = DeriveSeed(e.seed_base, static_cast<std::uint64_t>(id.seed));
+  c.seed = CaseSeed(e, id);
   c.physical_key = CanonicalYaml(Apply(e.model, p, "model", tag)) + "|" + CanonicalYaml(scen);
   return c;
 }

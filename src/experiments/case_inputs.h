@@ -37,5 +37,8 @@ struct CaseInputs {
 };
 
 CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id);
+// The noise seed of a case: DeriveSeed(seed_base, seed index); the same for every sweep point
+// (common random numbers: sweep points differ by their settings, not by their noise draws).
+std::uint64_t CaseSeed(const ExperimentSpec& e, const CaseId& id);
 
 }  // namespace tiplab

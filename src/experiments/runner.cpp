@@ -80,6 +80,34 @@ void EnsureTruth(TruthEntry& t, const CaseInputs& c, const ExperimentSpec& e,
   t.done = true;
 }
 
+// Resolved inputs per (scenario, sweep point): the seeds of one point share them, and
+// resolving (strict parsing and the model's closure checks) costs more than the estimators.
+class InputsCache {
+ public:
+  CaseInputs get(const ExperimentSpec& e, const CaseId& id) {
+    const auto key = std::make_pair(id.scenario, id.point);
+    std::shared_ptr<const CaseInputs> base;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = entries_.find(key);
+      if (it != entries_.end()) base = it->second;
+    }
+    if (!base) {
+      auto made = std::make_shared<const CaseInputs>(ResolveCase(e, id));
+      std::lock_guard<std::mutex> lock(mutex_);
+      base = entries_.emplace(key, std::move(made)).first->second;
+    }
+    CaseInputs c = *base;
+    c.id = id;
+    c.seed = CaseSeed(e, id);
+    return c;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::pair<int, int>, std::shared_ptr<const CaseInputs>> entries_;
+};
+
 std::string CaseName(std::size_t index) { return fmt::format("case_{:06d}", index); }
 
 Json MetricsJson(const EstimatorMetrics& m) {
@@ -102,8 +130,8 @@ Json MetricsJson(const EstimatorMetrics& m) {
 }
 
 void RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,
-             TruthCache& cache) {
-  const CaseInputs c = ResolveCase(e, CaseOf(e, index));
+             TruthCache& cache, InputsCache& inputs) {
+  const CaseInputs c = inputs.get(e, CaseOf(e, index));
   const auto truth = cache.get(c.physical_key);
   EnsureTruth(*truth, c, e, out_dir, cache);
   Json j;
@@ -216,6 +244,7 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
     return CaseOf(e, a).seed < CaseOf(e, b).seed;
   });
   TruthCache cache;
+  InputsCache inputs;
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex err_mutex, print_mutex;
   std::string first_error;
@@ -243,7 +272,7 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       try {
-        RunCase(e, todo[k], o.out_dir, cache);
+        RunCase(e, todo[k], o.out_dir, cache, inputs);
       } catch (const std::exception& ex) {
         std::lock_guard<std::mutex> lock(err_mutex);
         if (first_error.empty()) first_error = fmt::format("case {}: {}", todo[k], ex.what());
