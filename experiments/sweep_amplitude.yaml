@@ -2,7 +2,8 @@
 # Shows where the scale machine stops standing and how each estimator degrades on the way.
 kind: experiment
 name: sweep_amplitude
-description: Table 3 inputs scaled by 0.25, 0.5, 0.75, 1.0; joint-acceleration noise 2 rad/s^2; 5 seeds.
+description: >
+  Table 3 inputs scaled by 0.25, 0.5, 0.75, 1.0; joint-acceleration noise 2 rad/s^2; 5 seeds.
 model: ../models/paper_scale.yaml
 scenarios:
   - file: scenarios/paper_table3_stable.yaml

@@ -1,0 +1,34 @@
+# Model mismatch: the estimators' boom mass off by -10 % to +10 %, and their model without the bucket linkage's masses.
+kind: experiment
+name: sweep_mismatch
+description: >
+  Model mismatch: the estimators' boom mass off by -10 % to +10 %, and their model without the bucket linkage's masses.
+model: ../models/paper_scale.yaml
+scenarios:
+  - file: scenarios/paper_gentle.yaml
+sensors:
+  sample_rate: 100
+  stroke_noise: 0.0
+  stroke_resolution: 0.0
+  stroke_bias: [0, 0, 0]
+  joint_accel: true
+  joint_accel_noise: 2.0
+  imu: {enabled: false, angle_noise: 0.0, rate_noise: 0.0}
+estimators:
+  - {name: cog}
+  - name: zmp
+    params: {accel_source: measured}
+  - name: sczmp
+    params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
+  - name: kalman_zmp
+    params: {kalman: {joint_accel_sigma: 2.0}}
+metrics: {event_margin: 0.05, warning_horizon: 1.0}
+seeds: {base: 101, count: 5}
+outputs: {time_series: false, truth_series: false, paper_claims: false}
+sweep:
+  mode: list
+  cases:
+    - {estimator_model.bodies.boom.mass: 6.363}
+    - {estimator_model.bodies.boom.mass: 7.07}
+    - {estimator_model.bodies.boom.mass: 7.777}
+    - {estimator_model.bodies.rocker.mass: 1.0e-6, estimator_model.bodies.link.mass: 1.0e-6}

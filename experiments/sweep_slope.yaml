@@ -1,0 +1,34 @@
+# Ground slope sweep: the machine facing down and up a 10 deg slope.
+kind: experiment
+name: sweep_slope
+description: >
+  Ground slope sweep: the machine facing down and up a 10 deg slope.
+model: ../models/paper_scale.yaml
+scenarios:
+  - file: scenarios/paper_gentle.yaml
+sensors:
+  sample_rate: 100
+  stroke_noise: 0.0
+  stroke_resolution: 0.0
+  stroke_bias: [0, 0, 0]
+  joint_accel: true
+  joint_accel_noise: 2.0
+  imu: {enabled: true, angle_noise: 0.002, rate_noise: 0.01}   # [assumption] a MEMS IMU
+estimators:
+  - {name: cog}
+  - name: zmp
+    params: {accel_source: measured}
+  - name: sczmp
+    params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
+  - name: kalman_zmp
+    params: {kalman: {joint_accel_sigma: 2.0}}
+  - label: kalman_zmp_imu      # the same, with gravity tilted by the IMU's pitch and roll
+    name: kalman_zmp
+    params: {kalman: {joint_accel_sigma: 2.0, use_imu: true}}
+metrics: {event_margin: 0.05, warning_horizon: 1.0}
+seeds: {base: 101, count: 5}
+outputs: {time_series: false, truth_series: false, paper_claims: false}
+sweep:
+  mode: product
+  axes:
+    - {path: scenario.ground.slope_pitch_deg, values: [-10.0, -5.0, 0.0, 5.0, 10.0]}
