@@ -43,7 +43,7 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematic
       u.qdd[2] = u.rocker_dd / rest.rocker_per_bucket;
       u.link_dd = rest.link_per_bucket * u.qdd[2];
     }
-    mk.motion(u, 0.0, 0.0, rotational_inertia, &unit_motion);
+    mk.accelerationPart(u, rotational_inertia, &unit_motion);
     sens[k] = ZmpMomentSums(mk.masses(), unit_motion, Eigen::Vector3d::Zero());
   }
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.

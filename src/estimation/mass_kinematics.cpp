@@ -125,6 +125,35 @@ void MassKinematics::motion(const MechanismState& s, double swing_rate, double s
   }
 }
 
+void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_inertia,
+                                      MassMotion* out) const {
+  const double al_arm = s.qdd[0] + s.qdd[1];
+  const double al[kNumLinks] = {s.qdd[0], al_arm, al_arm + s.qdd[2], al_arm + s.rocker_dd,
+                                al_arm + s.link_dd};
+  Eigen::Vector2d oa[kNumLinks];
+  oa[0].setZero();
+  oa[1] = al[0] * J(r_arm_);
+  oa[2] = oa[1] + al[1] * J(r_bucket_);
+  oa[3] = oa[1] + al[1] * J(r_rocker_);
+  oa[4] = oa[3] + al[3] * J(r_link_);
+  BodyMotions& b = out->bodies;
+  for (int i = 0; i < kNumBodies; ++i) {
+    b[i].p = p_u_[i];
+    b[i].v.setZero();
+    b[i].a.setZero();
+  }
+  for (int i = 0; i < kNumLinks; ++i) {
+    const Eigen::Vector2d a = oa[i] + al[i] * J(r_com_[i]);
+    b[2 + i].a = Eigen::Vector3d(c_psi_ * a.x(), s_psi_ * a.x(), a.y());
+  }
+  out->hdot_xy.setZero();
+  if (rotational_inertia) {
+    double h = 0;
+    for (int i = 0; i < kNumLinks; ++i) h += iyy_[i] * al[i];
+    out->hdot_xy = Eigen::Vector2d(h * s_psi_, -h * c_psi_);
+  }
+}
+
 Eigen::Vector3d MassKinematics::centreOfMass() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) sum += masses_[i] * p_u_[i];

@@ -29,6 +29,9 @@ class MassKinematics {
   // the links' planar Hdot (point_mass_zmp.h).
   void motion(const MechanismState& s, double swing_rate, double swing_accel,
               bool rotational_inertia, MassMotion* out) const;
+  // The part of the motion linear in the accelerations: the same as motion(s, 0, 0, ...) with all
+  // rates of s taken as zero, i.e. a_i = R_US sum alpha J r, v_i = 0 (cheaper).
+  void accelerationPart(const MechanismState& s, bool rotational_inertia, MassMotion* out) const;
   // Centre of mass in U at the cached posture [m].
   Eigen::Vector3d centreOfMass() const;
   const std::array<double, kNumBodies>& masses() const { return masses_; }

@@ -43,7 +43,8 @@ ZmpResult PointMassZmp(const std::array<double, kNumBodies>& masses, const MassM
                        const Eigen::Vector3d& g_U);
 
 // The three sums of the ZMP, x = mx / fz, y = my / fz:
-//   fz = sum F_iz, mx = sum (x_i F_iz - z_i F_ix) - Hdot_y, my = sum (y_i F_iz - z_i F_iy) + Hdot_x.
+//   fz = sum F_iz,  mx = sum (x_i F_iz - z_i F_ix) - Hdot_y,
+//   my = sum (y_i F_iz - z_i F_iy) + Hdot_x.
 // They are linear in (a_i - g_U, Hdot) at fixed positions, which the error scope exploits.
 struct ZmpSums {
   double fz = 0, mx = 0, my = 0;

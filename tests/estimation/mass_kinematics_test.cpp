@@ -40,6 +40,18 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
       }
       EXPECT_LT((got.hdot_xy - ref_rot.hdot_xy).norm(), kRelTol * (1 + ref_rot.hdot_xy.norm()));
       EXPECT_LT((mk.centreOfMass() - kin.centreOfMass(s.value, swing)).norm(), kRelTol * scale);
+      // The acceleration part equals the full motion with the rates set to zero.
+      MechanismState still = s.value;
+      still.qd.setZero();
+      still.rocker_d = still.link_d = 0;
+      MassMotion full, part;
+      mk.motion(still, 0.0, 0.0, true, &full);
+      mk.accelerationPart(s.value, true, &part);
+      for (int i = 0; i < kNumBodies; ++i) {
+        EXPECT_LT((full.bodies[i].a - part.bodies[i].a).norm(),
+                  kRelTol * (1 + full.bodies[i].a.norm()));
+      }
+      EXPECT_LT((full.hdot_xy - part.hdot_xy).norm(), kRelTol * (1 + full.hdot_xy.norm()));
     }
   }
 }
