@@ -1,6 +1,7 @@
 #include "estimation/error_scope.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "estimation/point_mass_zmp.h"
 #include "estimation/stroke_jacobian.h"

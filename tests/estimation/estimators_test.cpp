@@ -178,6 +178,32 @@ TEST(Estimators, ZmpFromJointAccelerationsEqualsZmpFromStrokeAccelerations) {
   EXPECT_LT(worst, 1e-12);
 }
 
+// A tilted undercarriage at rest (pitch p, front down): gravity in U is g (sin p, 0, -cos p), so
+// the zero-moment point on U's ground plane moves forward by z_G tan p.
+TEST(Estimators, KalmanZmpWithImuTiltsGravity) {
+  const ExcavatorModel model = LoadModel(ModelPaths()[0]);
+  const ExcavatorKinematics kin(model);
+  EstimatorParams p;
+  p.kalman.use_imu = true;
+  auto est = MakeEstimator("kalman_zmp", p, kin);
+  SensorSample s;
+  for (int k = 0; k < 3; ++k) s.length[k] = LengthAt(model, k, 0.4);
+  s.has_imu = true;
+  s.imu.pitch = 0.05;
+  CylinderState c;
+  c.length = s.length;
+  const Eigen::Vector3d com = kin.centreOfMass(kin.jointsFromCylinders(c).value, s.swing);
+  Estimate e;
+  for (int n = 0; n < 300; ++n) e = est->update(s);
+  EXPECT_NEAR(e.point.x(), com.x() + com.z() * std::tan(0.05), kRestTol);
+  EXPECT_NEAR(e.point.y(), com.y(), kRestTol);
+  // Without the IMU flag in the sample, gravity stays vertical.
+  est->reset();
+  s.has_imu = false;
+  for (int n = 0; n < 300; ++n) e = est->update(s);
+  EXPECT_NEAR(e.point.x(), com.x(), kRestTol);
+}
+
 TEST(Estimators, MeasuredSourceWithoutAccelerationsIsInvalid) {
   const ExcavatorModel model = LoadModel(ModelPaths()[0]);
   const ExcavatorKinematics kin(model);
