@@ -36,18 +36,33 @@ double ForceAngleMeasure(const SupportRectangle& r, const Eigen::Vector3d& p_c,
   const Eigen::Vector3d v[4] = {{-lx, -wy, 0}, {lx, -wy, 0}, {lx, wy, 0}, {-lx, wy, 0}};
   const Eigen::Vector3d axis[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
   const double f_norm = f_r.norm();
-  double beta = HUGE_VAL;
+  double cross[4], dot[4], arm[4], lower[4];
   for (int i = 0; i < 4; ++i) {
     const int along = i % 2 == 0 ? 0 : 1;  // coordinate along the axis
     Eigen::Vector3d l = v[(i + 1) % 4] - p_c;  // p_c -> tip-over axis
     Eigen::Vector3d f = f_r;
     l[along] = 0;
     f[along] = 0;
-    const double cross = l.cross(f).dot(axis[i]);
-    const double theta = std::atan2(cross, l.dot(f));
-    const double f_perp = f.norm();
-    const double d = f_perp > 0 ? std::abs(cross) / f_perp : l.norm();
-    beta = std::min(beta, theta * d * f_norm);
+    cross[i] = l.cross(f).dot(axis[i]);
+    dot[i] = l.dot(f);
+    const double f_perp = f.norm(), l_norm = l.norm();
+    arm[i] = f_perp > 0 ? std::abs(cross[i]) / f_perp : l_norm;
+    // Lower bound of theta_i |d_i| |f_r| without atan2: theta >= sin(theta) for theta >= 0;
+    // a negative theta has no cheap bound, so it is always evaluated.
+    const double denom = l_norm * f_perp;
+    lower[i] = cross[i] > 0 && denom > 0 ? cross[i] / denom * arm[i] * f_norm : -HUGE_VAL;
+  }
+  // Exact values in order of increasing lower bound, until no bound can beat the minimum.
+  bool done[4] = {false, false, false, false};
+  double beta = HUGE_VAL;
+  for (int n = 0; n < 4; ++n) {
+    int i = -1;
+    for (int j = 0; j < 4; ++j) {
+      if (!done[j] && (i < 0 || lower[j] < lower[i])) i = j;
+    }
+    if (lower[i] >= beta) break;
+    done[i] = true;
+    beta = std::min(beta, std::atan2(cross[i], dot[i]) * arm[i] * f_norm);
   }
   return beta;
 }

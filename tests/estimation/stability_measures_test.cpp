@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "estimation/noise.h"
 
 namespace tiplab {
 namespace {
@@ -39,6 +42,38 @@ TEST(StabilityMeasures, ForceAngleChangesSignAtTheEdge) {
   // ground at x = 0.5 + 0.8 * 0.8 = 1.14 > 1.
   EXPECT_LT(ForceAngleMeasure(kRect, Eigen::Vector3d(0.5, 0, h), Eigen::Vector3d(80, 0, -100)),
             0.0);
+}
+
+// The formula of reference-data.md s. 4 written out literally (projection matrices, acos, sigma),
+// against the implementation (atan2, pruning by a lower bound) on random points and forces.
+double LiteralFasm(const SupportRectangle& r, const Eigen::Vector3d& p_c,
+                   const Eigen::Vector3d& f_r) {
+  const double lx = r.half_length, wy = r.half_width;
+  const Eigen::Vector3d p[4] = {{-lx, -wy, 0}, {lx, -wy, 0}, {lx, wy, 0}, {-lx, wy, 0}};
+  double beta = HUGE_VAL;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d a = (p[(i + 1) % 4] - p[i]).normalized();
+    const Eigen::Matrix3d proj = Eigen::Matrix3d::Identity() - a * a.transpose();
+    const Eigen::Vector3d l = proj * (p[(i + 1) % 4] - p_c), f = proj * f_r;
+    const Eigen::Vector3d fh = f.normalized();
+    const double sigma = l.cross(f).dot(a) >= 0 ? 1.0 : -1.0;
+    const double theta = sigma * std::acos(std::clamp(fh.dot(l.normalized()), -1.0, 1.0));
+    const Eigen::Vector3d d = -l + l.dot(fh) * fh;
+    beta = std::min(beta, theta * d.norm() * f_r.norm());
+  }
+  return beta;
+}
+
+TEST(StabilityMeasures, ForceAngleEqualsTheLiteralFormula) {
+  PortableRng rng(DeriveSeed(21, 0));
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Vector3d p_c(2.4 * rng.uniform() - 1.2, 1.4 * rng.uniform() - 0.7,
+                              0.05 + rng.uniform());
+    const Eigen::Vector3d f(rng.normal(0, 40), rng.normal(0, 40), -100 + rng.normal(0, 20));
+    // acos loses digits near 0 and pi: compare to 1e-6 of the scale |f| * size.
+    EXPECT_NEAR(ForceAngleMeasure(kRect, p_c, f), LiteralFasm(kRect, p_c, f), 1e-6 * 100.0)
+        << n;
+  }
 }
 
 TEST(StabilityMeasures, CompleteEstimateWarnsBelowThreshold) {
