@@ -33,7 +33,6 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematic
   rest.qdd.setZero();
   rest.rocker_d = rest.rocker_dd = rest.link_d = rest.link_dd = 0;
   std::array<ZmpSums, kNumCylinders> sens;  // linear parts of the ZMP sums per unit L''_k
-  MassMotion unit_motion;
   const Eigen::Vector3d d1 = StrokeToAngleRates(kin, s, cyl.length);
   for (int k = 0; k < kNumCylinders; ++k) {
     MechanismState u = rest;
@@ -44,8 +43,7 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematic
       u.qdd[2] = u.rocker_dd / rest.rocker_per_bucket;
       u.link_dd = rest.link_per_bucket * u.qdd[2];
     }
-    mk.accelerationPart(u, rotational_inertia, &unit_motion);
-    sens[k] = ZmpMomentSums(mk.masses(), unit_motion, Eigen::Vector3d::Zero());
+    sens[k] = mk.accelerationSums(u, rotational_inertia);
   }
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
   ZmpSums base = ZmpMomentSums(mk.masses(), at_s, g_U);

@@ -154,6 +154,38 @@ void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_i
   }
 }
 
+ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
+                                         bool rotational_inertia) const {
+  const double al_arm = s.qdd[0] + s.qdd[1];
+  const double al[kNumLinks] = {s.qdd[0], al_arm, al_arm + s.qdd[2], al_arm + s.rocker_dd,
+                                al_arm + s.link_dd};
+  Eigen::Vector2d oa[kNumLinks];
+  oa[0].setZero();
+  oa[1] = al[0] * J(r_arm_);
+  oa[2] = oa[1] + al[1] * J(r_bucket_);
+  oa[3] = oa[1] + al[1] * J(r_rocker_);
+  oa[4] = oa[3] + al[3] * J(r_link_);
+  // Undercarriage and upper structure do not accelerate at zero rates.
+  ZmpSums sums;
+  for (int i = 0; i < kNumLinks; ++i) {
+    const Eigen::Vector2d a = oa[i] + al[i] * J(r_com_[i]);
+    const double m = masses_[2 + i];
+    const Eigen::Vector3d f(m * c_psi_ * a.x(), m * s_psi_ * a.x(), m * a.y());
+    const Eigen::Vector3d& p = p_u_[2 + i];
+    sums.fz += f.z();
+    sums.mx += p.x() * f.z() - p.z() * f.x();
+    sums.my += p.y() * f.z() - p.z() * f.y();
+  }
+  if (rotational_inertia) {
+    double h = 0;
+    for (int i = 0; i < kNumLinks; ++i) h += iyy_[i] * al[i];
+    // Hdot = h (sin psi, -cos psi): mx -= Hdot_y, my += Hdot_x.
+    sums.mx += h * c_psi_;
+    sums.my += h * s_psi_;
+  }
+  return sums;
+}
+
 Eigen::Vector3d MassKinematics::centreOfMass() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) sum += masses_[i] * p_u_[i];

@@ -32,6 +32,8 @@ class MassKinematics {
   // The part of the motion linear in the accelerations: the same as motion(s, 0, 0, ...) with all
   // rates of s taken as zero, i.e. a_i = R_US sum alpha J r, v_i = 0 (cheaper).
   void accelerationPart(const MechanismState& s, bool rotational_inertia, MassMotion* out) const;
+  // ZmpMomentSums(masses, accelerationPart(s), g_U = 0) without building the motions.
+  ZmpSums accelerationSums(const MechanismState& s, bool rotational_inertia) const;
   // Centre of mass in U at the cached posture [m].
   Eigen::Vector3d centreOfMass() const;
   const std::array<double, kNumBodies>& masses() const { return masses_; }

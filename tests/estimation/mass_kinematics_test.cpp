@@ -52,6 +52,12 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
                   kRelTol * (1 + full.bodies[i].a.norm()));
       }
       EXPECT_LT((full.hdot_xy - part.hdot_xy).norm(), kRelTol * (1 + full.hdot_xy.norm()));
+      const ZmpSums ref_sums = ZmpMomentSums(mk.masses(), part, Eigen::Vector3d::Zero());
+      const ZmpSums sums = mk.accelerationSums(s.value, true);
+      const double sum_scale = 1 + std::abs(ref_sums.fz) + std::abs(ref_sums.mx);
+      EXPECT_NEAR(sums.fz, ref_sums.fz, kRelTol * sum_scale);
+      EXPECT_NEAR(sums.mx, ref_sums.mx, kRelTol * sum_scale);
+      EXPECT_NEAR(sums.my, ref_sums.my, kRelTol * sum_scale);
     }
   }
 }
