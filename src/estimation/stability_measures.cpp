@@ -27,25 +27,26 @@ double NormalizedMargin(const SupportRectangle& r, const Eigen::Vector2d& p) {
 
 double ForceAngleMeasure(const SupportRectangle& r, const Eigen::Vector3d& p_c,
                          const Eigen::Vector3d& f_r) {
-  const double lx = r.half_length, wy = r.half_width;
-  // Corners counter-clockwise seen from above (z up): the interior is left of each edge. The
-  // edges are axis-aligned, so projecting onto the plane normal to the axis a_i zeroes one
-  // coordinate. With cross = (l_i x f_i) . a_i and dot = l_i . f_i:
+  // Edges counter-clockwise seen from above (z up), the interior left of each: 0 right side
+  // (y = -W/2, axis +x), 1 front (x = +L/2, axis +y), 2 left side (y = +W/2, axis -x), 3 rear
+  // (x = -L/2, axis -y). Projecting onto the plane normal to an axis-aligned edge axis a_i keeps
+  // the horizontal coordinate u normal to the edge and z: l_i = (u_edge - u_c, -z_c),
+  // f_i = (f_u, f_z). With cross = (l_i x f_i) . a_i and dot = l_i . f_i:
   //   theta_i = sigma_i acos(f_hat . l_hat) = atan2(cross, dot)   (sigma_i = sign of cross),
   //   |d_i| = |l_i x f_hat_i| = |cross| / |f_i|.
-  const Eigen::Vector3d v[4] = {{-lx, -wy, 0}, {lx, -wy, 0}, {lx, wy, 0}, {-lx, wy, 0}};
-  const Eigen::Vector3d axis[4] = {{1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  const double u_edge[4] = {-r.half_width, r.half_length, r.half_width, -r.half_length};
   const double f_norm = f_r.norm();
+  const double lz = -p_c.z(), fz = f_r.z();
   double cross[4], dot[4], arm[4], lower[4];
   for (int i = 0; i < 4; ++i) {
-    const int along = i % 2 == 0 ? 0 : 1;  // coordinate along the axis
-    Eigen::Vector3d l = v[(i + 1) % 4] - p_c;  // p_c -> tip-over axis
-    Eigen::Vector3d f = f_r;
-    l[along] = 0;
-    f[along] = 0;
-    cross[i] = l.cross(f).dot(axis[i]);
-    dot[i] = l.dot(f);
-    const double f_perp = f.norm(), l_norm = l.norm();
+    const bool side = i % 2 == 0;  // edge along x: u is y
+    const double lu = u_edge[i] - (side ? p_c.y() : p_c.x());
+    const double fu = side ? f_r.y() : f_r.x();
+    // (l x f) . a: for a = +x it is l_y f_z - l_z f_y, for a = +y it is l_z f_x - l_x f_z.
+    const double c = side ? lu * fz - lz * fu : lz * fu - lu * fz;
+    cross[i] = i < 2 ? c : -c;
+    dot[i] = lu * fu + lz * fz;
+    const double f_perp = std::sqrt(fu * fu + fz * fz), l_norm = std::sqrt(lu * lu + lz * lz);
     arm[i] = f_perp > 0 ? std::abs(cross[i]) / f_perp : l_norm;
     // Lower bound of theta_i |d_i| |f_r| without atan2: theta >= sin(theta) for theta >= 0;
     // a negative theta has no cheap bound, so it is always evaluated.
