@@ -21,9 +21,9 @@ ScopeBox FixedErrorScope(double half_width) {
   return b;
 }
 
-ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematics& mk,
-                             const MechanismState& s, const MassMotion& at_s,
-                             const CylinderState& cyl, const Eigen::Vector3d& max_accel,
+ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
+                             const MassMotion& at_s, const CylinderState& cyl,
+                             const Eigen::Vector3d& d1, const Eigen::Vector3d& max_accel,
                              bool rotational_inertia, const Eigen::Vector3d& g_U) {
   // Sensitivities S_k: the motion at rest in this posture for a unit stroke acceleration of one
   // cylinder (then a = J q'' exactly). dq/dL from the cylinder triangle; the bucket cylinder
@@ -33,7 +33,6 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const MassKinematic
   rest.qdd.setZero();
   rest.rocker_d = rest.rocker_dd = rest.link_d = rest.link_dd = 0;
   std::array<ZmpSums, kNumCylinders> sens;  // linear parts of the ZMP sums per unit L''_k
-  const Eigen::Vector3d d1 = StrokeToAngleRates(kin, s, cyl.length);
   for (int k = 0; k < kNumCylinders; ++k) {
     MechanismState u = rest;
     if (k < 2) {
@@ -77,7 +76,8 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState
   mk.setPosture(s.value, swing.angle);
   MassMotion at_s;
   mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &at_s);
-  return KinematicErrorScope(kin, mk, s.value, at_s, cyl, max_accel, rotational_inertia, g_U);
+  return KinematicErrorScope(mk, s.value, at_s, cyl, StrokeToAngleRates(kin, s.value, cyl.length),
+                             max_accel, rotational_inertia, g_U);
 }
 
 }  // namespace tiplab

@@ -16,7 +16,7 @@ void MotionFromSensors::reset() {
 }
 
 bool MotionFromSensors::update(const SensorSample& sample, MechanismState* s,
-                               CylinderState* cyl) {
+                               CylinderState* cyl, Eigen::Vector3d* d1_out) {
   CylinderState c;
   c.length = sample.length;
   for (int i = 0; i < kNumCylinders; ++i) {
@@ -29,14 +29,16 @@ bool MotionFromSensors::update(const SensorSample& sample, MechanismState* s,
   if (measured && sample.has_stroke_accel) c.accel = sample.stroke_accel;
   auto joints = kin_.jointsFromCylinders(c);
   if (!joints.ok()) return false;
-  if (measured && !sample.has_stroke_accel) {
+  Eigen::Vector3d d1 = Eigen::Vector3d::Zero();
+  const bool joint_route = measured && !sample.has_stroke_accel;
+  if (joint_route || d1_out) d1 = StrokeToAngleRates(kin_, joints.value, c.length);
+  if (joint_route) {
     // Joint accelerations given. Every joint acceleration is affine in the stroke accelerations
     // at fixed lengths and rates, with slope dq/dL (the bucket through the rocker:
     // bucket'' = b1 rocker'' + b2 rocker'^2, link'' = l1 rocker'' + l2 rocker'^2), so the state
     // for the measured accelerations follows from the one for the differentiated strokes by
     // linear corrections; the stroke accelerations that go with them likewise.
     MechanismState& st = joints.value;
-    const Eigen::Vector3d d1 = StrokeToAngleRates(kin_, st, c.length);
     const double b1 = 1.0 / st.rocker_per_bucket, l1 = st.link_per_bucket * b1;
     for (int i = 0; i < 2; ++i) {
       c.accel[i] += (sample.joint_accel[i] - st.qdd[i]) / d1[i];
@@ -50,6 +52,7 @@ bool MotionFromSensors::update(const SensorSample& sample, MechanismState* s,
   }
   *s = joints.value;
   *cyl = c;
+  if (d1_out) *d1_out = d1;
   return true;
 }
 

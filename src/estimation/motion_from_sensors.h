@@ -20,7 +20,9 @@ class MotionFromSensors {
   // False when the lengths are out of the mechanism's range or the configured acceleration
   // source is missing from the sample; *s is then unchanged. *cyl receives lengths, rates and the
   // stroke accelerations consistent with *s (also when joint accelerations were given).
-  bool update(const SensorSample& sample, MechanismState* s, CylinderState* cyl);
+  // With d1 non-null also dq/dL per cylinder (StrokeToAngleRates) at the new state.
+  bool update(const SensorSample& sample, MechanismState* s, CylinderState* cyl,
+              Eigen::Vector3d* d1 = nullptr);
   void reset();
 
  private:

@@ -24,7 +24,9 @@ void SczmpEstimator::reset() {
 Estimate SczmpEstimator::update(const SensorSample& sample) {
   MechanismState s;
   CylinderState c;
-  if (!motion_.update(sample, &s, &c)) return invalid(sample.time);
+  Eigen::Vector3d d1;  // dq/dL, for the kinematic scope
+  const bool kinematic = params_.scope_mode == ScopeMode::kKinematic;
+  if (!motion_.update(sample, &s, &c, kinematic ? &d1 : nullptr)) return invalid(sample.time);
   const Eigen::Vector3d g(0, 0, -kStandardGravity);
   mk_.setPosture(s, sample.swing.angle);
   MassMotion mm;
@@ -35,7 +37,7 @@ Estimate SczmpEstimator::update(const SensorSample& sample) {
     case ScopeMode::kNone: scope_ = ScopeBox{}; break;
     case ScopeMode::kFixed: scope_ = FixedErrorScope(params_.scope_fixed); break;
     case ScopeMode::kKinematic:
-      scope_ = KinematicErrorScope(kin_, mk_, s, mm, c, max_accel_, params_.rotational_inertia, g);
+      scope_ = KinematicErrorScope(mk_, s, mm, c, d1, max_accel_, params_.rotational_inertia, g);
       break;
   }
   const Eigen::Vector2d p = compensator_.step(z.com.head<2>(), z.zmp, scope_);
