@@ -84,7 +84,8 @@ cylinders:
                            # viscous [source] 5e3 N s/m; Coulomb [assumption] 0.4 % of max force
     cushion: {length: 0.03, stiffness: 1.0e8, damping: 2.0}   # [assumption]
     servo: {stiffness: 4.0e8, damping: 1.8e7, bandwidth_hz: 20.0}  # [assumption] ~5 Hz loop
-    stroke_gain: 50.0      # [assumption] full valve opening at 20 mm stroke error
+    stroke_gain: 5.0       # [assumption] full valve opening at 0.2 m stroke error (50 1/m made
+                           # the pressure-flow loop oscillate: docs/model.md)
   arm:
     bore: 0.250            # [source]
     rod_diameter: 0.170    # [source]
@@ -97,7 +98,7 @@ cylinders:
     friction: {coulomb: 5000.0, viscous: 5000.0, transition_velocity: 0.005}
     cushion: {length: 0.03, stiffness: 1.0e8, damping: 2.0}
     servo: {stiffness: 2.0e8, damping: 8.0e6, bandwidth_hz: 20.0}
-    stroke_gain: 50.0
+    stroke_gain: 5.0
   bucket:
     bore: 0.220            # [source]
     rod_diameter: 0.160    # [source]
@@ -110,7 +111,7 @@ cylinders:
     friction: {coulomb: 4000.0, viscous: 5000.0, transition_velocity: 0.005}
     cushion: {length: 0.03, stiffness: 1.0e8, damping: 2.0}
     servo: {stiffness: 1.0e8, damping: 2.0e6, bandwidth_hz: 20.0}
-    stroke_gain: 50.0
+    stroke_gain: 5.0
 
 hydraulics:
   supply_pressure: 3.5e7   # [source] pump relief 350 bar, taken as a constant supply

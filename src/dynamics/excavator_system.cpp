@@ -364,16 +364,18 @@ void ExcavatorSystem::buildDrives() {
   const MechanismPins& p = model_.pins;
   const double y = model_.mechanism_y;
   const auto s3 = [y](const PlanePoint& q) { return Vec3(q.x(), y, q.y()); };
-  // Swing: a sinusoid about the initial angle, prescribed (a locked swing is a weld).
+  // Swing: prescribed, psi0 + A (1 - cos 2 pi f t) (a locked swing is a weld).
   if (!swingIsLocked()) {
   const double psi0 = scenario_.swing_angle, amp = scenario_.swing_amplitude;
   const double w = 2.0 * M_PI * scenario_.swing_frequency;
   SimTK::Motion::Custom(bodies_[1], new AngleMotion([psi0, amp, w](double t, double* q,
                                                                    double* qd, double* qdd) {
     const double tt = std::max(t, 0.0);
-    *q = psi0 + amp * std::sin(w * tt);
-    *qd = t > 0 ? amp * w * std::cos(w * tt) : 0.0;
-    *qdd = t > 0 ? -amp * w * w * std::sin(w * tt) : 0.0;
+    // psi0 + A (1 - cos w t): starts at rest (a prescribed velocity may not jump), swings
+    // between psi0 and psi0 + 2 A.
+    *q = psi0 + amp * (1.0 - std::cos(w * tt));
+    *qd = amp * w * std::sin(w * tt);
+    *qdd = t > 0 ? amp * w * w * std::cos(w * tt) : 0.0;
   }));
   }
 

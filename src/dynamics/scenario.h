@@ -41,7 +41,7 @@ struct Scenario {
   IntegratorSettings integrator;
   std::array<double, 3> initial_stroke{};  // boom, arm, bucket, from length_min [m]
   double swing_angle = 0;                  // held swing angle [rad]
-  double swing_amplitude = 0;              // swing sinusoid amplitude [rad] (0: locked)
+  double swing_amplitude = 0;  // A of the swing angle psi0 + A (1 - cos 2 pi f t) [rad] (0: locked)
   double swing_frequency = 0;              // [Hz]
   std::array<std::shared_ptr<const StrokeCommand>, 3> commands;
   double slope_pitch = 0;  // ground slope: nose-up rotation of the plane about y [rad]
