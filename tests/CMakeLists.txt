@@ -86,3 +86,7 @@ set_tests_properties(Results.CommittedTablesAreCurrent PROPERTIES LABELS full TI
 add_test(NAME Bundled.ModelsAndExperimentsValidate
   COMMAND sh -c "$<TARGET_FILE:tiplab_cli> check ${PROJECT_SOURCE_DIR}/models/*.yaml ${PROJECT_SOURCE_DIR}/experiments/*.yaml")
 set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quick)
+tiplab_add_test(sensors_tests quick
+  sensors/sensor_model_test.cpp)
+tiplab_add_test(estimators_vs_truth_tests full
+  experiments/estimators_vs_truth_test.cpp)

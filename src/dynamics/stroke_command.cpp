@@ -7,24 +7,59 @@
 namespace tiplab {
 namespace {
 
+// Quintic smoothstep S(u) = 10u^3 - 15u^4 + 6u^5 on [0, 1] and its derivative.
+double Smoothstep(double u) { return u * u * u * (10 + u * (-15 + 6 * u)); }
+double SmoothstepSlope(double u) { return 30 * u * u * (1 - u) * (1 - u); }
+
 class Sinusoid final : public StrokeCommand {
  public:
-  Sinusoid(double a, double f, double phase) : a_(a), w_(2 * M_PI * f), phase_(phase) {}
+  Sinusoid(double a, double f, double phase, double fade)
+      : a_(a), w_(2 * M_PI * f), phase_(phase), fade_(fade) {
+    fade_stroke_ = fade_ > 0 ? FadeIntegral(fade_) : 0.0;
+  }
   StrokeSample at(double t) const override {
     if (t <= 0) return {};
-    // s = integral_0^t a sin(w u + phase) du = a / w (cos(phase) - cos(w t + phase)).
     const double arg = w_ * t + phase_;
-    return {a_ / w_ * (std::cos(phase_) - std::cos(arg)), a_ * std::sin(arg),
-            a_ * w_ * std::cos(arg)};
+    const double v = a_ * std::sin(arg), dv = a_ * w_ * std::cos(arg);
+    if (t < fade_) {
+      // Faded in: v S(t/T); its acceleration is continuous at t = 0 (the stroke is C2).
+      const double u = t / fade_;
+      return {FadeIntegral(t), v * Smoothstep(u), dv * Smoothstep(u) + v * SmoothstepSlope(u) / fade_};
+    }
+    // After the fade: s = s(T) + a / w (cos(w T + phase) - cos(w t + phase)).
+    const double start = w_ * fade_ + phase_;
+    return {fade_stroke_ + a_ / w_ * (std::cos(start) - std::cos(arg)), v, dv};
   }
   std::string describe() const override {
     std::ostringstream os;
-    os << "sinusoid " << a_ << " m/s at " << w_ / (2 * M_PI) << " Hz, phase " << phase_ << " rad";
+    os << "sinusoid " << a_ << " m/s at " << w_ / (2 * M_PI) << " Hz, phase " << phase_
+       << " rad, fade-in " << fade_ << " s";
     return os.str();
   }
 
  private:
-  double a_, w_, phase_;
+  // integral_0^t a sin(w u + phase) S(u / T) du by 8-point Gauss-Legendre on 32 panels: the
+  // integrand is smooth (a polynomial times a sine), so this is exact to rounding.
+  double FadeIntegral(double t) const {
+    static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                0.9602898564975363};
+    static const double wgt[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                  0.1012285362903763};
+    const int panels = 32;
+    const double h = t / panels;
+    double sum = 0;
+    for (int p = 0; p < panels; ++p) {
+      const double mid = (p + 0.5) * h;
+      for (int k = 0; k < 4; ++k) {
+        for (double sgn : {-1.0, 1.0}) {
+          const double u = mid + sgn * x[k] * 0.5 * h;
+          sum += wgt[k] * a_ * std::sin(w_ * u + phase_) * Smoothstep(u / fade_);
+        }
+      }
+    }
+    return sum * 0.5 * h;
+  }
+  double a_, w_, phase_, fade_, fade_stroke_ = 0;
 };
 
 class Hold final : public StrokeCommand {
@@ -79,8 +114,8 @@ class Ramp final : public Piecewise {
   void segment(std::size_t i, double u, double* v, double* dv, double* iv) const override {
     // Quintic smoothstep S(u) = 6u^5 - 15u^4 + 10u^3; integral = u^6 - 3u^5 + 2.5u^4.
     const double dvk = v_[i + 1] - v_[i];
-    const double s = u * u * u * (10 + u * (-15 + 6 * u));
-    const double ds = 30 * u * u * (1 - u) * (1 - u);
+    const double s = Smoothstep(u);
+    const double ds = SmoothstepSlope(u);
     const double is = u * u * u * u * (2.5 + u * (-3 + u));
     *v = v_[i] + dvk * s;
     *dv = dvk * ds;
@@ -136,8 +171,8 @@ void CheckKnots(const YamlValue& where, const std::vector<double>& t) {
 }  // namespace
 
 std::unique_ptr<StrokeCommand> MakeSinusoidCommand(double amplitude, double frequency_hz,
-                                                   double phase) {
-  return std::make_unique<Sinusoid>(amplitude, frequency_hz, phase);
+                                                   double phase, double fade_in) {
+  return std::make_unique<Sinusoid>(amplitude, frequency_hz, phase, fade_in);
 }
 std::unique_ptr<StrokeCommand> MakeRampCommand(std::vector<double> t, std::vector<double> v) {
   return std::make_unique<Ramp>(std::move(t), std::move(v));
@@ -154,7 +189,8 @@ std::unique_ptr<StrokeCommand> ReadStrokeCommand(const YamlMap& m) {
     const double a = m.getDouble("amplitude");
     const double f = m.getPositive("frequency");
     const double ph = m.getAngleDeg("phase_deg");
-    out = MakeSinusoidCommand(a, f, ph);
+    const double fade = m.has("fade_in") ? m.getNonNegative("fade_in") : 0.0;
+    out = MakeSinusoidCommand(a, f, ph, fade);
   } else if (type == "ramp") {
     const YamlSeq knots = m.getSeq("knots");
     std::vector<double> t, v;

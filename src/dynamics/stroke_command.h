@@ -26,9 +26,11 @@ class StrokeCommand {
   virtual std::string describe() const = 0;
 };
 
-// v(t) = amplitude sin(2 pi f t + phase): the paper's Tables 3-4 inputs.
+// v(t) = amplitude sin(2 pi f t + phase): the paper's Tables 3-4 inputs. With fade_in T > 0
+// the velocity is multiplied by a quintic smoothstep S(t/T) over the first T seconds, so that
+// the acceleration starts from zero (a C2 stroke also at t = 0; without it, it jumps there).
 std::unique_ptr<StrokeCommand> MakeSinusoidCommand(double amplitude, double frequency_hz,
-                                                   double phase);
+                                                   double phase, double fade_in = 0.0);
 // Velocity knots (t_i, v_i), joined by quintic smoothstep segments (zero acceleration at each
 // knot); held at the last value after the last knot, zero before the first.
 std::unique_ptr<StrokeCommand> MakeRampCommand(std::vector<double> t, std::vector<double> v);
@@ -37,7 +39,7 @@ std::unique_ptr<StrokeCommand> MakeSeriesCommand(std::vector<double> t, std::vec
 std::unique_ptr<StrokeCommand> MakeHoldCommand();
 
 // Reads one command from a YAML map:
-//   {type: sinusoid, amplitude: m/s, frequency: Hz, phase_deg: deg}
+//   {type: sinusoid, amplitude: m/s, frequency: Hz, phase_deg: deg, fade_in: s (optional)}
 //   {type: ramp, knots: [[t, v], ...]}
 //   {type: timeseries, file: path.csv}   (columns t, v; relative paths from the YAML's folder)
 //   {type: hold}

@@ -149,10 +149,10 @@ void RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
   j["truth_records"] = truth->records.size();
   Json ests = Json::array();
   if (truth->ok && !truth->records.empty()) {
-    const std::vector<SensorSample> samples =
-        SampleSensors(truth->records, c.scenario.output_rate, c.sensors, c.seed);
-    const std::size_t stride = TruthStride(c.scenario.output_rate, c.sensors);
     const ExcavatorKinematics kin(c.estimator_model);
+    const std::vector<SensorSample> samples =
+        SampleSensors(truth->records, c.scenario.output_rate, c.sensors, c.seed, &kin);
+    const std::size_t stride = TruthStride(c.scenario.output_rate, c.sensors);
     const SupportRectangle rect = SupportOf(c.model);
     std::vector<std::vector<Estimate>> all;
     for (const ResolvedEstimator& re : c.estimators) {

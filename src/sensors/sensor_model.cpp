@@ -18,6 +18,13 @@ SensorConfig ReadSensorConfig(const YamlMap& m) {
   c.joint_accel = m.getBool("joint_accel");
   c.joint_accel_noise = m.getNonNegative("joint_accel_noise");
   const YamlMap imu = m.getMap("imu");
+  if (const auto enc = m.find("encoders")) {
+    const YamlMap em = enc->asMap();
+    c.encoders = em.getBool("enabled");
+    c.encoder_noise = em.getNonNegative("noise");
+    c.encoder_resolution = em.getNonNegative("resolution");
+    em.finish();
+  }
   c.imu = imu.getBool("enabled");
   c.imu_angle_noise = imu.getNonNegative("angle_noise");
   c.imu_rate_noise = imu.getNonNegative("rate_noise");
@@ -38,21 +45,40 @@ std::size_t TruthStride(double truth_rate, const SensorConfig& c) {
 }
 
 std::vector<SensorSample> SampleSensors(const std::vector<TruthRecord>& truth, double truth_rate,
-                                        const SensorConfig& c, std::uint64_t seed) {
+                                        const SensorConfig& c, std::uint64_t seed,
+                                        const ExcavatorKinematics* kin) {
   const std::size_t stride = TruthStride(truth_rate, c);
-  // One stream per channel: lengths 0-2, joint accelerations 3-5, IMU 6-9.
+  if (c.encoders && kin == nullptr) throw std::invalid_argument("encoders need the machine's kinematics");
+  // One stream per channel: lengths 0-2, joint accelerations 3-5, IMU 6-9, encoders 10-12.
   std::vector<PortableRng> rng;
-  for (std::uint64_t ch = 0; ch < 10; ++ch) rng.emplace_back(DeriveSeed(seed, ch));
+  for (std::uint64_t ch = 0; ch < 13; ++ch) rng.emplace_back(DeriveSeed(seed, ch));
   std::vector<SensorSample> out;
   out.reserve(truth.size() / stride + 1);
   for (std::size_t k = 0; k < truth.size(); k += stride) {
     const TruthRecord& r = truth[k];
     SensorSample s;
     s.time = r.t;
-    for (int i = 0; i < 3; ++i) {
-      double len = r.cylinders[i].length + c.stroke_bias[i] + c.stroke_noise * rng[i].standardNormal();
-      if (c.stroke_resolution > 0) len = std::round(len / c.stroke_resolution) * c.stroke_resolution;
-      s.length[i] = len;
+    if (c.encoders) {
+      MechanismState joints;
+      for (int i = 0; i < 3; ++i) {
+        double q = r.joints.q[i] + c.encoder_noise * rng[10 + i].standardNormal();
+        if (c.encoder_resolution > 0) q = std::round(q / c.encoder_resolution) * c.encoder_resolution;
+        joints.q[i] = q;
+      }
+      const auto lengths = kin->cylindersFromJoints(joints);
+      // A pose the machine's model cannot take reads as the last valid lengths (as a
+      // controller would hold its last good value); the estimator then sees no change.
+      if (lengths.ok()) {
+        s.length = lengths.value.length;
+      } else if (!out.empty()) {
+        s.length = out.back().length;
+      }
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        double len = r.cylinders[i].length + c.stroke_bias[i] + c.stroke_noise * rng[i].standardNormal();
+        if (c.stroke_resolution > 0) len = std::round(len / c.stroke_resolution) * c.stroke_resolution;
+        s.length[i] = len;
+      }
     }
     if (c.joint_accel) {
       s.has_joint_accel = true;

@@ -27,6 +27,19 @@ TEST(StrokeCommand, SinusoidClosedForm) {
   CheckConsistent(*c, 3.0);
 }
 
+TEST(StrokeCommand, FadedSinusoidStartsFromZeroAccelerationAndJoinsTheSinusoid) {
+  const auto plain = MakeSinusoidCommand(0.15, 1.0, 0.0);
+  const auto faded = MakeSinusoidCommand(0.15, 1.0, 0.0, 0.25);
+  EXPECT_GT(plain->at(1e-9).accel, 0.9);            // the plain one jumps to A w at t = 0+
+  EXPECT_NEAR(faded->at(1e-9).accel, 0.0, 1e-6);    // the faded one starts from zero
+  CheckConsistent(*faded, 2.0);
+  // After the fade the two velocities coincide; the strokes differ by the missing area.
+  EXPECT_NEAR(faded->at(1.3).rate, plain->at(1.3).rate, 1e-15);
+  const double lost = plain->at(0.25).stroke - faded->at(0.25).stroke;
+  EXPECT_GT(lost, 0.0);
+  EXPECT_NEAR(plain->at(1.7).stroke - faded->at(1.7).stroke, lost, 1e-12);
+}
+
 TEST(StrokeCommand, RampAndSeriesAreC1InVelocity) {
   const auto ramp = MakeRampCommand({0.0, 0.5, 1.5, 2.0}, {0.0, 0.1, 0.1, -0.05});
   CheckConsistent(*ramp, 2.5);
