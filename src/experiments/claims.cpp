@@ -91,11 +91,11 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
                       1e3 * sc->lag_x.mean, 1e3 * zmp->lag_x.mean);
     if (sc->events > 0) {
       md += fmt::format("| (ours) SCZMP warns later than ZMP before the tip-over | {} | lead: "
-                        "SCZMP {} ({} missed of {}), ZMP {} ({} missed) |\n",
+                        "SCZMP {} ({} missed of {}, {} false alarms), ZMP {} ({} missed, {} false alarms) |\n",
                         LeadOrNever(sc->lead_time) < LeadOrNever(zmp->lead_time) ? "**supported**"
                                                                  : "**not supported**",
-                        Sec(sc->lead_time), sc->missed, sc->events, Sec(zmp->lead_time),
-                        zmp->missed);
+                        Sec(sc->lead_time), sc->missed, sc->events, sc->false_alarms,
+                        Sec(zmp->lead_time), zmp->missed, zmp->false_alarms);
     }
     if (kf) {
       md += fmt::format("| (ours) the Kalman ZMP beats SCZMP in accuracy | {} | RMSE x: Kalman "
@@ -103,10 +103,11 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
                         Compare(kf->rmse_x, sc->rmse_x), Mm(kf->rmse_x), Mm(sc->rmse_x));
       if (kf->events > 0) {
         md += fmt::format("| (ours) the Kalman ZMP warns earlier than SCZMP | {} | lead: Kalman "
-                          "{}, SCZMP {} |\n",
+                          "{} ({} false alarms), SCZMP {} ({} false alarms) |\n",
                           LeadOrNever(kf->lead_time) > LeadOrNever(sc->lead_time) ? "**supported**"
                                                                   : "**not supported**",
-                          Sec(kf->lead_time), Sec(sc->lead_time));
+                          Sec(kf->lead_time), kf->false_alarms, Sec(sc->lead_time),
+                          sc->false_alarms);
       }
     }
     md += "\n";
@@ -125,6 +126,9 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
                       t4.tipped > 0 ? fmt::format("the ground truth tips over at t = {:.3f} s", t4.first)
                                     : std::string("no tip-over in the ground truth"));
   }
+  md += "\nLead times count from the first warning; a noisy estimator that warns early and "
+        "often (false alarms: warnings with no event within the horizon) gets a long lead. Read "
+        "the lead with the false alarms beside it.\n";
   md += "\nThe paper states neither the input frequency nor the noise level, the filter or the "
         "error scope; the values used are in this folder's experiment.resolved.txt, and "
         "docs/ground-truth.md explains why both input sets tip the scale machine.\n";
