@@ -1,6 +1,6 @@
 # The tiplab library: one library, split by concern into folders; each folder lists its own
 # sources in sources.cmake.
-#   common/      input errors, strict YAML, portable random numbers, CSV/JSON output, provenance
+#   common/      input errors, strict YAML reading, build provenance
 #   model/       excavator model files: data, strict loader, physical checks
 #   kinematics/  cylinder <-> joint, bucket four-bar, forward kinematics, CoG (Eigen only)
 #   dynamics/    the Simbody ground truth: system, contact, cylinders, records, simulation

@@ -470,8 +470,6 @@ void ExcavatorSystem::calcContactForces(const State& s, std::vector<Vec3>& f_W,
 
 std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) const {
   std::array<CylinderReading, 3> out;
-  const MechanismPins& p = model_.pins;
-  (void)p;
   SimTK::Vector motion_forces;
   if (scenario_.drive == DriveMode::kKinematic) matter_.findMotionForces(s, motion_forces);
   const Joints j = readJoints(s);

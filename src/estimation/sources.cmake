@@ -12,7 +12,6 @@ target_sources(tiplab PRIVATE
   estimation/noise.cpp
   estimation/point_mass_zmp.cpp
   estimation/sczmp_compensator.cpp
-  estimation/sensor_noise.cpp
   estimation/sczmp_estimator.cpp
   estimation/stability_measures.cpp
   estimation/stroke_jacobian.cpp

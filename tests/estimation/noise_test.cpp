@@ -1,5 +1,4 @@
 #include "estimation/noise.h"
-#include "estimation/sensor_noise.h"
 
 #include <gtest/gtest.h>
 
@@ -68,24 +67,6 @@ TEST(Noise, GaussianMomentsOverManySamples) {
   EXPECT_NEAR(var, 4.0, 0.07);
 }
 
-TEST(SensorNoise, AddsTheStreamInItsDocumentedOrder) {
-  SensorSample exact;
-  exact.length = Eigen::Vector3d(0.1, 0.2, 0.3);
-  SensorNoise n;
-  n.length_sigma = 1e-3;
-  n.joint_accel_sigma = 2.0;
-  PortableRng a(DeriveSeed(8, 0)), b(DeriveSeed(8, 0));
-  const SensorSample s = AddNoise(exact, n, &a);
-  double z[16];
-  for (double& v : z) v = b.standardNormal();
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_EQ(s.length[k], exact.length[k] + 1e-3 * z[k]);
-    EXPECT_EQ(s.stroke_accel[k], 0.0);  // sigma 0: unchanged, but its draws are consumed
-    EXPECT_EQ(s.joint_accel[k], 2.0 * z[6 + k]);
-  }
-  // The next sample starts after all 16 draws.
-  EXPECT_EQ(a.standardNormal(), b.standardNormal());
-}
 
 }  // namespace
 }  // namespace tiplab
