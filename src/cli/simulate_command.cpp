@@ -72,6 +72,12 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["first_front_liftoff"] = res.first_front_liftoff;
     meta["first_rear_liftoff"] = res.first_rear_liftoff;
     meta["tipover_time"] = res.tipover_time;
+    const double hx = 0.5 * model.undercarriage.track_length;
+    const double hy = 0.5 * (model.undercarriage.gauge + model.undercarriage.shoe_width);
+    // Corners counter-clockwise seen from above, in U [m]; the loaded part of it per record is
+    // first_loaded_row .. last_loaded_row in truth.csv.
+    meta["support_polygon_U"] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+    meta["contact_rows_per_track"] = model.undercarriage.contact_points_along;
     meta["git_revision"] = GitRevision();
     std::ofstream(o->out + "/metadata.json") << meta.dump(2) << "\n";
     std::cout << "simulated " << res.stats.simulated_seconds << " s in " << res.stats.wall_seconds
