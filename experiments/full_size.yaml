@@ -22,7 +22,7 @@ estimators:
   - name: sczmp
     params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
   - name: kalman_zmp
-    params: {kalman: {joint_accel_sigma: 0.2}}
+    params: {kalman: {joint_accel_sigma: 0.2, length_sigma: 1.0e-6}}   # the sensors' noise levels
 metrics: {event_margin: 0.05, warning_horizon: 1.0}
 seeds: {base: 202, count: 5}
 outputs: {time_series: true, truth_series: false, paper_claims: false}

@@ -24,7 +24,7 @@ estimators:
   - name: sczmp               # Fig. 8: clamp to the kinematic error scope, 5 Hz Butterworth
     params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
   - name: kalman_zmp
-    params: {kalman: {joint_accel_sigma: 2.0}}
+    params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6}}   # the sensors' noise levels
 metrics:
   event_margin: 0.05          # tip-over onset: the true CoP within 5 % of the half-length of an edge
   warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm

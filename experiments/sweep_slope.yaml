@@ -21,10 +21,10 @@ estimators:
   - name: sczmp
     params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
   - name: kalman_zmp
-    params: {kalman: {joint_accel_sigma: 2.0}}
+    params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6}}   # the sensors' noise levels
   - label: kalman_zmp_imu      # the same, with gravity tilted by the IMU's pitch and roll
     name: kalman_zmp
-    params: {kalman: {joint_accel_sigma: 2.0, use_imu: true}}
+    params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6, use_imu: true}}
 metrics: {event_margin: 0.05, warning_horizon: 1.0}
 seeds: {base: 101, count: 5}
 outputs: {time_series: false, truth_series: false, paper_claims: false}
