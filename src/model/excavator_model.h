@@ -110,7 +110,7 @@ struct GroundParams {
   double exponent = 0;             // [-]
   double damping = 0;              // Hunt-Crossley dissipation [s/m]
   double friction = 0;             // Coulomb coefficient [-]
-  double transition_velocity = 0;  // slip speed at which friction reaches 0.76 of mu N [m/s]
+  double transition_velocity = 0;  // slip speed at which friction reaches mu N / sqrt(2) [m/s]
 };
 
 struct ExcavatorModel {
