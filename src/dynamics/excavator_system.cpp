@@ -99,10 +99,10 @@ class TrackContactImpl final : public SimTK::Force::Custom::Implementation {
     body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(moment, force);
   }
   SimTK::Real calcPotentialEnergy(const State& s) const override {
-    const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
+    const Transform& x_wu = sys_.body(BodyIndex::kUndercarriage).getBodyTransform(s);
     double e = 0;
     for (const ContactPoint& c : sys_.contactPoints()) {
-      e += ContactEnergy(sys_.model().ground, c.area, u.findStationLocationInGround(s, c.p_U)[2]);
+      e += ContactEnergy(sys_.model().ground, c.area, (x_wu * c.p_U)[2]);
     }
     return e;
   }
