@@ -1,6 +1,7 @@
 # Simbody ground truth. Every unit here includes Simbody: never compile it with NDEBUG.
 target_sources(tiplab PRIVATE
   dynamics/contact_law.cpp
+  dynamics/cvode_adapter.cpp
   dynamics/excavator_system.cpp
   dynamics/hydraulic_cylinder.cpp
   dynamics/scenario.cpp
@@ -8,4 +9,6 @@ target_sources(tiplab PRIVATE
   dynamics/stroke_command.cpp
   dynamics/truth_record.cpp
 )
-target_link_libraries(tiplab PUBLIC tiplab_simbody)
+# tiplab_sundials (CVODE for integrator.method: cvode) is symbol-isolated from Simbody
+# (src/sundials/CMakeLists.txt), so the link order of the two does not matter.
+target_link_libraries(tiplab PUBLIC tiplab_simbody tiplab_sundials)

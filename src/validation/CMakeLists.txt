@@ -1,6 +1,7 @@
 # tiplab_validation: validation problems of the dynamics engine (Andrews' squeezing mechanism:
-# a Simbody model against the published DAE integrated by the isolated IDA). A library of its
-# own so the Simbody and tiplab_sundials dependencies stay off the core tiplab library.
+# a Simbody model against the published DAE integrated by the isolated IDA; the excavator's
+# integrator cross-check). A library of its own: the validation runs stay out of the core
+# tiplab library, which the CLI and the experiment runner use.
 add_library(tiplab_validation STATIC
   andrews_compare.cpp
   andrews_cvode.cpp

@@ -1,9 +1,7 @@
 // Internal to tiplab_validation: the Simbody model of Andrews' squeezing mechanism integrated by
-// the isolated CVODE (SimbodyIntegratorKind::kIsolatedCvodeBdf). The pattern for integrating
-// any Simbody system with tiplab_sundials::CvodeBdf:
-//   y = (q, u);  y' = (qdot, udot) from realize(Stage::Acceleration) (constraint multipliers
-//   included);  projection: System::projectQ then projectU, which also remove the
-//   constraint-normal part of CVODE's error estimate.
+// the isolated CVODE (SimbodyIntegratorKind::kIsolatedCvodeBdf) through the shared adapter
+// tiplab::SimbodyCvode (dynamics/cvode_adapter.h: y = (q, u, z), Simbody's projection as
+// CVODE's projection; outputs projected). Andrews' system has no z.
 #pragma once
 
 #include "validation/andrews_simbody.h"
