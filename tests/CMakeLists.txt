@@ -86,3 +86,8 @@ set_tests_properties(Results.CommittedTablesAreCurrent PROPERTIES LABELS full TI
 add_test(NAME Bundled.ModelsAndExperimentsValidate
   COMMAND sh -c "$<TARGET_FILE:tiplab_cli> check ${PROJECT_SOURCE_DIR}/models/*.yaml ${PROJECT_SOURCE_DIR}/experiments/*.yaml")
 set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quick)
+
+# The excavator integrated by the isolated CVODE, on the paper's Table 3 inputs.
+tiplab_add_test(validation_excavator_tests full
+  validation/excavator_cvode_test.cpp)
+target_link_libraries(validation_excavator_tests PRIVATE tiplab_validation)

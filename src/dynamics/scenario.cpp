@@ -16,7 +16,12 @@ const char* DriveModeName(DriveMode m) {
 }
 
 const char* IntegratorName(IntegratorMethod m) {
-  return m == IntegratorMethod::kCPodes ? "cpodes" : "rk_merson";
+  switch (m) {
+    case IntegratorMethod::kRungeKuttaMerson: return "rk_merson";
+    case IntegratorMethod::kCPodes: return "cpodes";
+    case IntegratorMethod::kCvode: return "cvode";
+  }
+  return "?";
 }
 
 Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
@@ -33,15 +38,26 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
                                  : DriveMode::kHydraulic;
   {
     const YamlMap im = m.getMap("integrator");
-    s.integrator.method = im.getChoice("method", {"rk_merson", "cpodes"}) == "cpodes"
-                              ? IntegratorMethod::kCPodes
-                              : IntegratorMethod::kRungeKuttaMerson;
+    const std::string method = im.getChoice("method", {"rk_merson", "cpodes", "cvode"});
+    s.integrator.method = method == "cpodes"  ? IntegratorMethod::kCPodes
+                          : method == "cvode" ? IntegratorMethod::kCvode
+                                              : IntegratorMethod::kRungeKuttaMerson;
     s.integrator.accuracy = im.getInRange("accuracy", 1e-12, 1e-1);
     if (im.has("constraint_tolerance")) {
       s.integrator.constraint_tolerance = im.getInRange("constraint_tolerance", 1e-14, 1e-3);
     }
     if (im.has("max_step")) s.integrator.max_step = im.getPositive("max_step");
     if (im.has("min_step")) s.integrator.min_step = im.getPositive("min_step");
+    if (im.has("max_steps")) {
+      s.integrator.max_steps = static_cast<long>(im.getIntInRange("max_steps", 1, 1000000000));
+    }
+    if (im.has("project")) {
+      s.integrator.project = im.getBool("project");
+      if (!s.integrator.project && s.integrator.method != IntegratorMethod::kCvode) {
+        im.get("project").fail("project: false needs method: cvode (Simbody's integrators "
+                               "always project)");
+      }
+    }
     im.finish();
   }
   {

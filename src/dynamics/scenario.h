@@ -21,7 +21,9 @@ enum class DriveMode {
 };
 const char* DriveModeName(DriveMode m);
 
-enum class IntegratorMethod { kRungeKuttaMerson, kCPodes };
+// kCvode: the isolated SUNDIALS CVODE BDF (tiplab_sundials) over y = (q, u, z), with Simbody's
+// projection (dynamics/cvode_adapter.h).
+enum class IntegratorMethod { kRungeKuttaMerson, kCPodes, kCvode };
 const char* IntegratorName(IntegratorMethod m);
 
 struct IntegratorSettings {
@@ -30,6 +32,8 @@ struct IntegratorSettings {
   double constraint_tolerance = 1e-10; // loop-closure projection tolerance [m-ish]
   double max_step = 0.0;               // 0: no limit [s]
   double min_step = 0.0;               // 0: Simbody's default; a step below it is a failure [s]
+  long max_steps = 0;                  // internal steps per output interval; 0: the default
+  bool project = true;                 // cvode only: false turns projection off (drift studies)
 };
 
 struct Scenario {

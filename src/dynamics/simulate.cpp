@@ -5,29 +5,119 @@
 #include <memory>
 #include <sstream>
 
+#include "dynamics/cvode_adapter.h"
+
 namespace tiplab {
 
 namespace {
 
-std::unique_ptr<SimTK::Integrator> MakeIntegrator(const ExcavatorSystem& sys) {
-  const IntegratorSettings& is = sys.scenario().integrator;
-  std::unique_ptr<SimTK::Integrator> integ;
-  if (is.method == IntegratorMethod::kCPodes) {
-    auto c = std::make_unique<SimTK::CPodesIntegrator>(sys.system(), SimTK::CPodes::BDF,
-                                                       SimTK::CPodes::Newton);
-    c->setOrderLimit(5);
-    integ = std::move(c);
-    integ->setInternalStepLimit(1000000);
-  } else {
-    integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys.system());
+// The integrator behind Simulate's loop: advance to an output time and give the state there,
+// projected onto the constraints and realized to Stage::Acceleration.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual const SimTK::State& AdvanceTo(double t) = 0;
+  virtual double time() const = 0;
+  virtual void FillStats(SimulationStats& s) const = 0;
+};
+
+// Simbody's RK-Merson or CPodes; outputs from its interpolation, projected (Simbody option).
+class SimbodyStepper final : public Stepper {
+ public:
+  explicit SimbodyStepper(const ExcavatorSystem& sys) : sys_(sys) {
+    const IntegratorSettings& is = sys.scenario().integrator;
+    if (is.method == IntegratorMethod::kCPodes) {
+      auto c = std::make_unique<SimTK::CPodesIntegrator>(sys.system(), SimTK::CPodes::BDF,
+                                                         SimTK::CPodes::Newton);
+      c->setOrderLimit(5);
+      integ_ = std::move(c);
+      integ_->setInternalStepLimit(1000000);
+    } else {
+      integ_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys.system());
+    }
+    if (is.max_steps > 0) integ_->setInternalStepLimit(static_cast<int>(is.max_steps));
+    integ_->setAccuracy(is.accuracy);
+    integ_->setConstraintTolerance(is.constraint_tolerance);
+    if (is.max_step > 0) integ_->setMaximumStepSize(is.max_step);
+    if (is.min_step > 0) integ_->setMinimumStepSize(is.min_step);
+    integ_->setAllowInterpolation(true);
+    integ_->setProjectInterpolatedStates(true);
+    integ_->initialize(sys.initialState());
   }
-  integ->setAccuracy(is.accuracy);
-  integ->setConstraintTolerance(is.constraint_tolerance);
-  if (is.max_step > 0) integ->setMaximumStepSize(is.max_step);
-  if (is.min_step > 0) integ->setMinimumStepSize(is.min_step);
-  integ->setAllowInterpolation(true);
-  integ->setProjectInterpolatedStates(true);
-  return integ;
+
+  // stepTo returns early at the start of a continuous interval (right after initialize) and
+  // when the internal step limit is reached: step until t is reached.
+  const SimTK::State& AdvanceTo(double t) override {
+    while (integ_->getTime() < t) {
+      const auto status = integ_->stepTo(t);
+      if (integ_->isSimulationOver()) {
+        throw std::runtime_error("the integrator stopped: " +
+                                 SimTK::Integrator::getTerminationReasonString(
+                                     integ_->getTerminationReason()));
+      }
+      if (status == SimTK::Integrator::ReachedStepLimit) {
+        throw std::runtime_error("internal step limit (max_steps) reached before the output time");
+      }
+    }
+    const SimTK::State& s = integ_->getState();
+    sys_.system().realize(s, SimTK::Stage::Acceleration);
+    return s;
+  }
+
+  double time() const override { return integ_->getTime(); }
+
+  void FillStats(SimulationStats& s) const override {
+    s.steps_taken = integ_->getNumStepsTaken();
+    s.steps_attempted = integ_->getNumStepsAttempted();
+    s.error_test_failures = integ_->getNumErrorTestFailures();
+    s.projections = integ_->getNumProjections();
+    s.realizations = integ_->getNumRealizations();
+  }
+
+ private:
+  const ExcavatorSystem& sys_;
+  std::unique_ptr<SimTK::Integrator> integ_;
+};
+
+// The isolated CVODE; each output is CVODE's interpolant, projected by the adapter.
+class CvodeStepper final : public Stepper {
+ public:
+  explicit CvodeStepper(const ExcavatorSystem& sys)
+      : cvode_(sys.system(), sys.initialState(), MakeOptions(sys.scenario().integrator)) {}
+
+  const SimTK::State& AdvanceTo(double t) override { return cvode_.AdvanceTo(t); }
+  double time() const override { return cvode_.time(); }
+
+  void FillStats(SimulationStats& s) const override {
+    const sundials::SolverStats c = cvode_.stats();
+    s.steps_taken = c.steps;
+    s.steps_attempted = c.steps + c.error_test_failures + c.nonlinear_convergence_failures;
+    s.error_test_failures = c.error_test_failures;
+    s.projections = c.projections;
+    s.realizations = c.rhs_evaluations + c.jacobian_rhs_evaluations;
+  }
+
+ private:
+  // z is of order one (docs: pressures scaled by the supply pressure, spool and servo filter
+  // states in [-] or m), so every unit scale is 1.
+  static SimbodyCvode::Options MakeOptions(const IntegratorSettings& is) {
+    SimbodyCvode::Options o;
+    o.accuracy = is.accuracy;
+    o.constraint_tolerance = is.constraint_tolerance;
+    if (is.max_steps > 0) o.max_steps = is.max_steps;
+    o.max_step = is.max_step;
+    o.project = is.project;
+    return o;
+  }
+
+  SimbodyCvode cvode_;
+};
+
+std::unique_ptr<Stepper> MakeStepper(const ExcavatorSystem& sys) {
+  if (sys.scenario().integrator.method == IntegratorMethod::kCvode) {
+    return std::make_unique<CvodeStepper>(sys);
+  }
+  return std::make_unique<SimbodyStepper>(sys);
 }
 
 }  // namespace
@@ -37,26 +127,20 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
   SimulationResult out;
   const Scenario& sc = sys.scenario();
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<SimTK::Integrator> integ = MakeIntegrator(sys);
+  std::unique_ptr<Stepper> stepper;
   const long n_out = std::lround(sc.duration * sc.output_rate);
-  double t_now = -sc.settle_time;
+  double t_now = 0.0 - sc.settle_time;  // (not -0.0 in messages)
   try {
-    integ->initialize(sys.initialState());
+    stepper = MakeStepper(sys);
     // Settling: the commands hold still before t = 0; nothing is recorded.
     if (sc.settle_time > 0) {
-      integ->stepTo(0.0);
+      stepper->AdvanceTo(0.0);
       t_now = 0.0;
     }
     for (long k = 0; k <= n_out; ++k) {
       const double t = static_cast<double>(k) / sc.output_rate;
-      if (t > integ->getTime()) integ->stepTo(t);
-      if (integ->isSimulationOver() &&
-          integ->getTerminationReason() == SimTK::Integrator::AnUnrecoverableErrorOccurred) {
-        throw std::runtime_error("the integrator stopped: an error occurred");
-      }
-      t_now = integ->getTime();
-      const SimTK::State& s = integ->getState();
-      sys.system().realize(s, SimTK::Stage::Acceleration);
+      const SimTK::State& s = stepper->AdvanceTo(t);
+      t_now = stepper->time();
       TruthRecord r = MeasureTruth(sys, s);
       if (out.first_front_liftoff < 0 && !r.front_edge_loaded) out.first_front_liftoff = r.t;
       if (out.first_rear_liftoff < 0 && !r.rear_edge_loaded) out.first_rear_liftoff = r.t;
@@ -74,11 +158,7 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
     os << "at t = " << t_now << " s: " << e.what();
     out.failure = os.str();
   }
-  out.stats.steps_taken = integ->getNumStepsTaken();
-  out.stats.steps_attempted = integ->getNumStepsAttempted();
-  out.stats.error_test_failures = integ->getNumErrorTestFailures();
-  out.stats.projections = integ->getNumProjections();
-  out.stats.realizations = integ->getNumRealizations();
+  if (stepper) stepper->FillStats(out.stats);
   out.stats.simulated_seconds = out.records.empty() ? 0.0 : out.records.back().t;
   out.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

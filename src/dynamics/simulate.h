@@ -1,6 +1,9 @@
 // Runs a scenario on the Simbody excavator and records the ground truth at the output rate.
 // Reports come from the integrator's interpolation at the output times (stepTo with
-// interpolation allowed), so the output rate does not change the step sequence.
+// interpolation allowed; CVODE's AdvanceTo), so the output rate does not change the step
+// sequence. Every report is projected onto the constraints before it is measured (Simbody's
+// setProjectInterpolatedStates; for CVODE, whose interpolant is not projected, the adapter in
+// dynamics/cvode_adapter.h projects a copy).
 #pragma once
 
 #include <functional>
@@ -14,6 +17,8 @@ namespace tiplab {
 
 struct SimulationStats {
   long steps_taken = 0, steps_attempted = 0, error_test_failures = 0, projections = 0;
+  // Simbody: getNumRealizations(); CVODE: right-hand-side evaluations (one realization to
+  // Stage::Acceleration each), those of difference-quotient Jacobians included.
   long realizations = 0;
   double wall_seconds = 0;
   double simulated_seconds = 0;  // recorded time reached (from t = 0)

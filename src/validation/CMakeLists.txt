@@ -14,6 +14,7 @@ add_library(tiplab_validation STATIC
   andrews_simbody_model.cpp
   andrews_trajectory.cpp
   andrews_validation.cpp
+  integrator_check.cpp
 )
 target_link_libraries(tiplab_validation PUBLIC tiplab tiplab_sundials
   PRIVATE tiplab_simbody tiplab_warnings)
