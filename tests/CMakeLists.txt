@@ -87,7 +87,8 @@ add_test(NAME Bundled.ModelsAndExperimentsValidate
   COMMAND sh -c "$<TARGET_FILE:tiplab_cli> check ${PROJECT_SOURCE_DIR}/models/*.yaml ${PROJECT_SOURCE_DIR}/experiments/*.yaml")
 set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quick)
 
-# The excavator integrated by the isolated CVODE, on the paper's Table 3 inputs.
+# The excavator integrated by the isolated CVODE, and the integrator cross-check (reduced).
 tiplab_add_test(validation_excavator_tests full
-  validation/excavator_cvode_test.cpp)
+  validation/excavator_cvode_test.cpp
+  validation/integrator_check_test.cpp)
 target_link_libraries(validation_excavator_tests PRIVATE tiplab_validation)

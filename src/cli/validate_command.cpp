@@ -4,14 +4,18 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "common/build_info.h"
+#include "common/input_error.h"
+#include "model/model_loader.h"
 #include "validation/andrews_report.h"
 #include "validation/andrews_validation.h"
+#include "validation/integrator_check.h"
 
 namespace tiplab::cli {
 
-Action AddValidateCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("validate", "Validate the dynamics engine on published problems");
-  cmd->require_subcommand(1);
+namespace {
+
+Action AddAndrews(CLI::App* cmd) {
   auto* andrews = cmd->add_subcommand(
       "andrews", "Andrews' squeezing mechanism: Simbody model against the published DAE (IDA)");
   struct Args {
@@ -48,6 +52,64 @@ Action AddValidateCommand(CLI::App& app) {
         validation::RunAndrewsValidation(validation::AndrewsParameters{}, options);
     std::cout << validation::WriteAndrewsReport(result, args->out);
     return 0;
+  };
+}
+
+Action AddIntegrators(CLI::App* cmd) {
+  auto* sub = cmd->add_subcommand(
+      "integrators",
+      "Excavator: RK-Merson, CPodes and CVODE against a tight reference on the paper's Table 3 "
+      "inputs (CoP difference, work, time; CSV, Markdown, work-precision plot)");
+  struct Args {
+    std::string out;
+    std::string model = std::string(SourceDir()) + "/models/paper_scale.yaml";
+    std::vector<std::string> drives{"kinematic", "servo", "hydraulic"};
+    validation::IntegratorCheckOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  sub->add_option("--out", args->out, "output directory")->required();
+  sub->add_option("--model", args->model, "model file (default: models/paper_scale.yaml)");
+  sub->add_option("--drive", args->drives, "drive modes")
+      ->check(CLI::IsMember({"kinematic", "servo", "hydraulic"}));
+  sub->add_option("--accuracy", args->options.accuracies, "accuracies of the compared runs")
+      ->check(CLI::Range(1e-12, 1e-1));
+  sub->add_option("--reference-accuracy", args->options.reference_accuracy,
+                  "accuracy of the RK-Merson reference run")
+      ->check(CLI::Range(1e-12, 1e-1));
+  sub->add_option("--duration", args->options.duration, "recorded time [s]")
+      ->check(CLI::Range(0.01, 3.0));
+  return [sub, args]() -> int {
+    if (!sub->parsed()) return -1;
+    ExcavatorModel model;
+    try {
+      model = LoadModel(args->model);
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+    validation::IntegratorCheckOptions options = args->options;
+    options.drives.clear();
+    for (const std::string& d : args->drives) {
+      options.drives.push_back(d == "kinematic" ? DriveMode::kKinematic
+                               : d == "servo"   ? DriveMode::kServo
+                                                : DriveMode::kHydraulic);
+    }
+    const auto rows = validation::RunIntegratorCheck(model, options);
+    std::cout << validation::WriteIntegratorCheck(rows, options, args->out);
+    return 0;
+  };
+}
+
+}  // namespace
+
+Action AddValidateCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("validate", "Validate the dynamics engine on published problems");
+  cmd->require_subcommand(1);
+  Action andrews = AddAndrews(cmd);
+  Action integrators = AddIntegrators(cmd);
+  return [andrews, integrators]() -> int {
+    const int rc = andrews();
+    return rc != -1 ? rc : integrators();
   };
 }
 
