@@ -49,7 +49,8 @@ std::vector<IntegratorCheckRow> RunIntegratorCheck(const ExcavatorModel& model,
                                                    const IntegratorCheckOptions& options);
 
 // Writes DIR/integrators.csv, DIR/integrators.md and (with /usr/bin/python3 and
-// tools/plot_work_precision.py) DIR/work_precision.png; returns the Markdown table.
+// tools/plot_work_precision.py) DIR/work_precision.png and DIR/convergence_order.md; returns
+// the Markdown table.
 std::string WriteIntegratorCheck(const std::vector<IntegratorCheckRow>& rows,
                                  const IntegratorCheckOptions& options, const std::string& dir);
 
