@@ -90,3 +90,9 @@ tiplab_add_test(sensors_tests quick
   sensors/sensor_model_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full
   experiments/estimators_vs_truth_test.cpp)
+
+# The excavator integrated by the isolated CVODE, and the integrator cross-check (reduced).
+tiplab_add_test(validation_excavator_tests full
+  validation/excavator_cvode_test.cpp
+  validation/integrator_check_test.cpp)
+target_link_libraries(validation_excavator_tests PRIVATE tiplab_validation)
