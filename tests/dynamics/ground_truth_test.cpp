@@ -136,7 +136,7 @@ TEST(GroundTruth, EnergyConservedWithoutDissipation) {
   double max_ke = 0;
   for (const TruthRecord& r : res.records) {
     // Integrator accuracy 1e-9 over 0.5 s: the drift stays below 1e-5 J, against kinetic
-    // energies of order 1 J.
+    // energies up to about 23 J (docs/validation.md measures 8e-9 J for RK-Merson).
     EXPECT_NEAR(r.kinetic_energy + r.potential_energy, e0, 1e-5) << "t = " << r.t;
     max_ke = std::max(max_ke, r.kinetic_energy);
   }
