@@ -16,7 +16,8 @@ sensors:
   stroke_bias: [0, 0, 0]
   joint_accel: true           # the paper's ZMP uses joint accelerations ...
   joint_accel_noise: 2.0      # ... with Gaussian noise [assumption: 2 rad/s^2, 1 sigma]
-  imu: {enabled: false, angle_noise: 0.0, rate_noise: 0.0}
+  imu: {enabled: true, angle_noise: 0.002, rate_noise: 0.01}   # [assumption] a MEMS IMU on U;
+                              # only the *_imu / *_rocking estimators read it
 estimators:
   - {name: cog}
   - name: zmp
@@ -25,6 +26,12 @@ estimators:
     params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
   - name: kalman_zmp
     params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6}}   # the sensors' noise levels
+  - label: kalman_zmp_imu     # ours, with gravity tilted by the undercarriage IMU
+    name: kalman_zmp
+    params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6, use_imu: true}}
+  - label: kalman_zmp_rocking # ours, also with the base's rotation from the IMU rates
+    name: kalman_zmp
+    params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6, use_imu: true, base_rocking: true}}
 metrics:
   event_margin: 0.05          # tip-over onset: the true CoP within 5 % of the half-length of an edge
   warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm

@@ -87,6 +87,7 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map) {
     OptPositive(k, "joint_accel_sigma", &p.kalman.joint_accel_sigma);
     Opt(k, "use_accel", &p.kalman.use_accel);
     Opt(k, "use_imu", &p.kalman.use_imu);
+    Opt(k, "base_rocking", &p.kalman.base_rocking);
     Opt(k, "rotational_inertia", &p.kalman.rotational_inertia);
     k.finish();
   }

@@ -30,6 +30,8 @@ struct KalmanParams {
   double joint_accel_sigma = 2.0;   // joint-acceleration measurement noise [rad/s^2]
   bool use_accel = true;            // fuse measured accelerations when the sample has them
   bool use_imu = false;             // tilt gravity by the IMU's pitch and roll
+  bool base_rocking = false;        // with use_imu: add the base's rotation about the last
+                                    // estimate, from the IMU rates and their derivative
   bool rotational_inertia = true;   // add the links' planar I alpha term
 };
 

@@ -19,6 +19,7 @@ KalmanZmpEstimator::KalmanZmpEstimator(const ExcavatorKinematics& kin,
 
 void KalmanZmpEstimator::reset() {
   started_ = false;
+  rate_count_ = 0;
   resetBase();
 }
 
@@ -79,9 +80,34 @@ Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   mk_.setPosture(s.value, sample.swing.angle);
   MassMotion mm;
   mk_.motion(s.value, sample.swing.rate, sample.swing.accel, kp.rotational_inertia, &mm);
+  if (kp.use_imu && kp.base_rocking && sample.has_imu) addBaseRocking(sample, &mm);
   const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
+  last_point_ = z.zmp;
   return finish(sample.time, z.zmp, z.force, z.com.z());
+}
+
+void KalmanZmpEstimator::addBaseRocking(const SensorSample& sample, MassMotion* mm) {
+  // The whole machine turns with the base at w = (roll rate, pitch rate, 0) (small angles, in
+  // U) about a point P on the ground; P is taken as the last estimate, where the ground holds
+  // the machine. alpha by the one-sided second-order difference of the rates:
+  //   alpha_k = (3 w_k - 4 w_{k-1} + w_{k-2}) / (2 T).
+  // Each mass centre gains alpha x r + w x (w x r) + 2 w x v_rel, r = p_i - P.
+  const double w_now[2] = {sample.imu.roll_rate, sample.imu.pitch_rate};
+  Eigen::Vector3d alpha = Eigen::Vector3d::Zero();
+  if (rate_count_ >= 2) {
+    const double t2 = 2.0 * params_.sample_period;
+    alpha.x() = (3 * w_now[0] - 4 * rate_hist_[1][0] + rate_hist_[0][0]) / t2;
+    alpha.y() = (3 * w_now[1] - 4 * rate_hist_[1][1] + rate_hist_[0][1]) / t2;
+  }
+  for (int a = 0; a < 2; ++a) rate_hist_[0][a] = rate_hist_[1][a], rate_hist_[1][a] = w_now[a];
+  rate_count_ = std::min(rate_count_ + 1, 2);
+  const Eigen::Vector3d w(w_now[0], w_now[1], 0.0);
+  const Eigen::Vector3d pivot(last_point_.x(), last_point_.y(), 0.0);
+  for (PointMotion& b : mm->bodies) {
+    const Eigen::Vector3d r = b.p - pivot;
+    b.a += alpha.cross(r) + w.cross(w.cross(r)) + 2.0 * w.cross(b.v);
+  }
 }
 
 }  // namespace tiplab

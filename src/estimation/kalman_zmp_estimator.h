@@ -22,12 +22,17 @@ class KalmanZmpEstimator final : public EstimatorBase {
   const StrokeKalman& filter(int cylinder) const { return kf_[cylinder]; }
 
  private:
+  void addBaseRocking(const SensorSample& sample, MassMotion* mm);
   // Fuses a measured joint acceleration of joint k as a stroke-acceleration measurement.
   void fuseJointAccel(int k, double qdd);
 
   std::array<StrokeKalman, kNumCylinders> kf_;
   Eigen::Vector3d max_accel_;
   bool started_ = false;
+  // IMU roll and pitch rates of the last two samples (base_rocking), and how many are valid.
+  double rate_hist_[2][2] = {{0, 0}, {0, 0}};
+  int rate_count_ = 0;
+  Eigen::Vector2d last_point_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace tiplab

@@ -67,7 +67,6 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
     const SummaryRow* cog = table.find(s, 0, "cog");
     const SummaryRow* zmp = table.find(s, 0, "zmp");
     const SummaryRow* sc = table.find(s, 0, "sczmp");
-    const SummaryRow* kf = table.find(s, 0, "kalman_zmp");
     if (!zmp || !sc) continue;
     md += fmt::format("## {}: {}\n\n", tables[s], zmp->scenario);
     md += "| claim | verdict | numbers |\n|---|---|---|\n";
@@ -97,16 +96,21 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
                         Sec(sc->lead_time), sc->missed, sc->events, sc->false_alarms,
                         Sec(zmp->lead_time), zmp->missed, zmp->false_alarms);
     }
-    if (kf) {
-      md += fmt::format("| (ours) the Kalman ZMP beats SCZMP in accuracy | {} | RMSE x: Kalman "
-                        "{}, SCZMP {} |\n",
-                        Compare(kf->rmse_x, sc->rmse_x), Mm(kf->rmse_x), Mm(sc->rmse_x));
+    for (const SummaryRow& r : table.rows) {
+      if (r.scenario_index != s || r.point_index != 0 || r.estimator.rfind("kalman", 0) != 0) {
+        continue;
+      }
+      const SummaryRow* kf = &r;
+      md += fmt::format("| (ours) `{}` beats SCZMP in accuracy | {} | RMSE x: {} {}, SCZMP {} |\n",
+                        kf->estimator, Compare(kf->rmse_x, sc->rmse_x), kf->estimator,
+                        Mm(kf->rmse_x), Mm(sc->rmse_x));
       if (kf->events > 0) {
-        md += fmt::format("| (ours) the Kalman ZMP warns earlier than SCZMP | {} | lead: Kalman "
-                          "{} ({} false alarms), SCZMP {} ({} false alarms) |\n",
+        md += fmt::format("| (ours) `{}` warns earlier than SCZMP | {} | lead: {} {} ({} false "
+                          "alarms), SCZMP {} ({} false alarms) |\n",
+                          kf->estimator,
                           LeadOrNever(kf->lead_time) > LeadOrNever(sc->lead_time) ? "**supported**"
-                                                                  : "**not supported**",
-                          Sec(kf->lead_time), kf->false_alarms, Sec(sc->lead_time),
+                                                                                   : "**not supported**",
+                          kf->estimator, Sec(kf->lead_time), kf->false_alarms, Sec(sc->lead_time),
                           sc->false_alarms);
       }
     }

@@ -8,6 +8,7 @@
 
 #include "../dynamics/dynamics_test_util.h"
 #include "dynamics/simulate.h"
+#include "experiments/metrics.h"
 #include "estimation/estimator_factory.h"
 #include "sensors/sensor_model.h"
 
@@ -121,6 +122,76 @@ TEST(EstimatorsVsTruth, InMotionTheFullZmpApproachesTheTrueCop) {
   EXPECT_LT(zmp_paper, cog);   // the dynamics matter
   EXPECT_LE(zmp_full, zmp_paper * 1.02);
   EXPECT_LT(zmp_full, 0.1 * 0.5 * m.undercarriage.track_length);  // within 10 % of the half-length
+}
+
+}  // namespace
+}  // namespace tiplab
+
+namespace tiplab {
+namespace {
+
+// Base rocking from the IMU (kalman.base_rocking): with zero IMU rates it adds nothing, so the
+// estimate equals the IMU-tilt Kalman ZMP's bit for bit.
+TEST(EstimatorsVsTruth, BaseRockingAddsNothingWhenTheBaseDoesNotTurn) {
+  const ExcavatorModel m = testing::BundledModel("paper_scale");
+  const ExcavatorKinematics kin(m);
+  EstimatorParams a;
+  a.kalman.use_imu = true;
+  EstimatorParams b = a;
+  b.kalman.base_rocking = true;
+  auto ea = MakeEstimator("kalman_zmp", a, kin);
+  auto eb = MakeEstimator("kalman_zmp", b, kin);
+  CylinderState ref = kin.cylindersFromJoints(MechanismState{}).value;
+  for (int k = 0; k < 50; ++k) {
+    SensorSample s;
+    s.time = 0.01 * k;
+    s.length = ref.length + Eigen::Vector3d(1e-3 * std::sin(0.2 * k), 0, 0);
+    s.has_imu = true;
+    s.imu.pitch = 0.01;
+    const Estimate x = ea->update(s), y = eb->update(s);
+    EXPECT_EQ(x.point, y.point) << k;
+  }
+}
+
+// On the paper's Table 4 inputs (kinematic drive; the base rocks hard before the machine tips),
+// scored by the experiments' own metric up to the tip-over onset: tilting gravity by the IMU
+// beats SCZMP, and adding the base's rotation from the IMU rates beats both.
+TEST(EstimatorsVsTruth, BaseRockingFromTheImuBeatsSczmpWhereTheBaseRocks) {
+  const ExcavatorModel m = testing::BundledModel("paper_scale");
+  Scenario sc = LoadScenarioFile(
+      std::string(TIPLAB_SOURCE_DIR) + "/experiments/scenarios/paper_table4_unstable.yaml", m);
+  sc.drive = DriveMode::kKinematic;
+  const ExcavatorSystem sys(m, sc);
+  const SimulationResult res = Simulate(sys);
+  ASSERT_TRUE(res.ok) << res.failure;
+  SensorConfig c;
+  c.sample_rate = 100;
+  c.joint_accel_noise = 2.0;
+  c.imu = true;
+  c.imu_angle_noise = 0.002;
+  c.imu_rate_noise = 0.01;
+  const auto samples = SampleSensors(res.records, sc.output_rate, c, 5);
+  const std::size_t stride = TruthStride(sc.output_rate, c);
+  const ExcavatorKinematics kin(m);
+  EstimatorParams p;
+  p.sample_period = 0.01;
+  p.accel_source = AccelSource::kMeasured;
+  p.kalman.length_sigma = 1e-6;
+  const auto rmse = [&](const std::string& name, const EstimatorParams& q) {
+    return EvaluateEstimator(name, res.records, stride, RunEstimator(name, q, kin, samples), m,
+                             MetricsConfig{})
+        .x.rmse;
+  };
+  EstimatorParams imu = p;
+  imu.kalman.use_imu = true;
+  EstimatorParams rock = imu;
+  rock.kalman.base_rocking = true;
+  const double sczmp = rmse("sczmp", p), k_imu = rmse("kalman_zmp", imu),
+               k_rock = rmse("kalman_zmp", rock);
+  std::printf("Table 4, RMSE x before the tip-over onset [mm]: sczmp %.2f, kalman+imu %.2f, "
+              "kalman+imu+rocking %.2f\n", 1e3 * sczmp, 1e3 * k_imu, 1e3 * k_rock);
+  EXPECT_LT(k_imu, sczmp);
+  EXPECT_LT(k_rock, k_imu);
 }
 
 }  // namespace
