@@ -12,6 +12,26 @@ namespace {
 
 Eigen::Vector3d ToEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
+// Attitude as the IMU convention of src/estimation/sensor_sample.h, R = Rz(yaw) Ry(pitch)
+// Rx(roll) (body-fixed z-y-x), and the angle rates from the body-frame angular velocity w_B:
+//   roll'  = p + (q sin(roll) + r cos(roll)) tan(pitch)
+//   pitch' = q cos(roll) - r sin(roll)
+//   yaw'   = (q sin(roll) + r cos(roll)) / cos(pitch)
+struct Attitude {
+  double roll, pitch, yaw, roll_rate, pitch_rate, yaw_rate;
+};
+Attitude AttitudeOf(const SimTK::Rotation& r_wb, const Vec3& w_b) {
+  const Vec3 a = r_wb.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence,
+                                                            SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
+  Attitude out{a[2], a[1], a[0], 0, 0, 0};
+  const double sr = std::sin(out.roll), cr = std::cos(out.roll);
+  const double qr = w_b[1] * sr + w_b[2] * cr;
+  out.roll_rate = w_b[0] + qr * std::tan(out.pitch);
+  out.pitch_rate = w_b[1] * cr - w_b[2] * sr;
+  out.yaw_rate = qr / std::cos(out.pitch);
+  return out;
+}
+
 // The point on the plane z = 0 where the tangential moment of a wrench (force F, moment M about
 // W's origin) vanishes: P = (-M_y / F_z, M_x / F_z).
 Eigen::Vector2d PlanePoint0(const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
@@ -53,11 +73,19 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   const SimTK::MobilizedBody& u = sys.body(BodyIndex::kUndercarriage);
   const SimTK::Transform& x_wu = u.getBodyTransform(s);
   r.u_origin_W = ToEigen(x_wu.p());
-  const Vec3 zyx = x_wu.R().convertRotationToBodyFixedXYZ();
-  r.roll = zyx[0], r.pitch = zyx[1], r.yaw = zyx[2];
   const Vec3 w_u = ~x_wu.R() * u.getBodyAngularVelocity(s);  // in U
-  const Vec3 rates = SimTK::Rotation::convertAngVelInBodyFrameToBodyXYZDot(zyx, w_u);
-  r.roll_rate = rates[0], r.pitch_rate = rates[1], r.yaw_rate = rates[2];
+  const Attitude att = AttitudeOf(x_wu.R(), w_u);
+  r.roll = att.roll, r.pitch = att.pitch, r.yaw = att.yaw;
+  r.roll_rate = att.roll_rate, r.pitch_rate = att.pitch_rate, r.yaw_rate = att.yaw_rate;
+  {
+    const SimTK::MobilizedBody& up = sys.body(BodyIndex::kUpper);
+    const SimTK::Rotation& r_ws = up.getBodyRotation(s);
+    const Vec3 w_s = ~r_ws * up.getBodyAngularVelocity(s);  // in S
+    const Attitude a = AttitudeOf(r_ws, w_s);
+    r.upper_roll = a.roll, r.upper_pitch = a.pitch;
+    r.upper_roll_rate = a.roll_rate, r.upper_pitch_rate = a.pitch_rate;
+    r.upper_yaw_rate = w_s[2];
+  }
   const Vec3 cop_u = ~x_wu * Vec3(r.cop_W.x(), r.cop_W.y(), 0.0);
   r.cop_U = Eigen::Vector2d(cop_u[0], cop_u[1]);
 
@@ -102,7 +130,8 @@ std::string TruthCsvHeader() {
   std::string h =
       "t,cop_x,cop_y,cop_u_x,cop_u_y,zmp_x,zmp_y,fx,fy,fz,fz_right,fz_left,points_in_contact,"
       "first_loaded_row,last_loaded_row,rear_edge_loaded,front_edge_loaded,u_x,u_y,u_z,roll,"
-      "pitch,yaw,roll_rate,pitch_rate,yaw_rate";
+      "pitch,yaw,roll_rate,pitch_rate,yaw_rate,upper_roll,upper_pitch,upper_roll_rate,"
+      "upper_pitch_rate,upper_yaw_rate";
   for (const char* b : kBodyNames) {
     for (const char* q : {"p", "v", "a"}) {
       for (const char* ax : {"x", "y", "z"}) h += fmt::format(",{}_{}{}", b, q, ax);
@@ -132,6 +161,8 @@ std::string TruthCsvRow(const TruthRecord& r) {
                  int(r.front_edge_loaded));
   num(r.u_origin_W.x()), num(r.u_origin_W.y()), num(r.u_origin_W.z());
   num(r.roll), num(r.pitch), num(r.yaw), num(r.roll_rate), num(r.pitch_rate), num(r.yaw_rate);
+  num(r.upper_roll), num(r.upper_pitch), num(r.upper_roll_rate), num(r.upper_pitch_rate);
+  num(r.upper_yaw_rate);
   for (int i = 0; i < kNumBodies; ++i) {
     for (const Eigen::Vector3d* v : {&r.com_p[i], &r.com_v[i], &r.com_a[i]}) {
       num(v->x()), num(v->y()), num(v->z());

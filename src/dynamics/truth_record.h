@@ -25,8 +25,14 @@ struct TruthRecord {
   int first_loaded_row = -1, last_loaded_row = -1;  // rows 0 (rear) .. n-1 (front); -1: none
   bool rear_edge_loaded = false, front_edge_loaded = false;
   Eigen::Vector3d u_origin_W = Eigen::Vector3d::Zero();  // [m]
-  double pitch = 0, roll = 0, yaw = 0;  // U's attitude in W, body-fixed x-y-z angles [rad]
+  // U's attitude in W as R_WU = Rz(yaw) Ry(pitch) Rx(roll) (the IMU convention of
+  // estimation/sensor_sample.h) [rad]; positive pitch lowers the front.
+  double pitch = 0, roll = 0, yaw = 0;
   double roll_rate = 0, pitch_rate = 0, yaw_rate = 0;  // their time derivatives [rad/s]
+  // The upper structure S the same way (what an IMU on S reads): attitude of S in W in the same
+  // convention, its rates, and S's angular velocity about its own z (gyro yaw rate).
+  double upper_roll = 0, upper_pitch = 0, upper_roll_rate = 0, upper_pitch_rate = 0;
+  double upper_yaw_rate = 0;
   std::array<Eigen::Vector3d, kNumBodies> com_p, com_v, com_a;  // per body, in W
   ExcavatorSystem::Joints joints;
   std::array<CylinderReading, 3> cylinders;

@@ -34,6 +34,12 @@ struct SensorSample {
   // Undercarriage IMU, valid when has_imu (used only by estimators configured to use it).
   bool has_imu = false;
   ImuSample imu;
+  // IMU on the upper structure S, valid when has_upper_imu: S's attitude and rates (same
+  // convention, S's axes) and its gyro yaw rate (swing rate plus the base's yaw rate) [rad/s].
+  // No estimator reads it yet.
+  bool has_upper_imu = false;
+  ImuSample upper_imu;
+  double upper_yaw_rate = 0;
 };
 
 // Distance of a ground point to each edge of the support rectangle [m]; positive inside.

@@ -25,6 +25,13 @@ SensorConfig ReadSensorConfig(const YamlMap& m) {
     c.encoder_resolution = em.getNonNegative("resolution");
     em.finish();
   }
+  if (const auto up = m.find("upper_imu")) {
+    const YamlMap um = up->asMap();
+    c.upper_imu = um.getBool("enabled");
+    c.upper_imu_angle_noise = um.getNonNegative("angle_noise");
+    c.upper_imu_rate_noise = um.getNonNegative("rate_noise");
+    um.finish();
+  }
   c.imu = imu.getBool("enabled");
   c.imu_angle_noise = imu.getNonNegative("angle_noise");
   c.imu_rate_noise = imu.getNonNegative("rate_noise");
@@ -49,9 +56,10 @@ std::vector<SensorSample> SampleSensors(const std::vector<TruthRecord>& truth, d
                                         const ExcavatorKinematics* kin) {
   const std::size_t stride = TruthStride(truth_rate, c);
   if (c.encoders && kin == nullptr) throw std::invalid_argument("encoders need the machine's kinematics");
-  // One stream per channel: lengths 0-2, joint accelerations 3-5, IMU 6-9, encoders 10-12.
+  // One stream per channel: lengths 0-2, joint accelerations 3-5, IMU 6-9, encoders 10-12,
+  // upper IMU 13-17.
   std::vector<PortableRng> rng;
-  for (std::uint64_t ch = 0; ch < 13; ++ch) rng.emplace_back(DeriveSeed(seed, ch));
+  for (std::uint64_t ch = 0; ch < 18; ++ch) rng.emplace_back(DeriveSeed(seed, ch));
   std::vector<SensorSample> out;
   out.reserve(truth.size() / stride + 1);
   for (std::size_t k = 0; k < truth.size(); k += stride) {
@@ -95,6 +103,14 @@ std::vector<SensorSample> SampleSensors(const std::vector<TruthRecord>& truth, d
       s.imu.roll = r.roll + c.imu_angle_noise * rng[7].standardNormal();
       s.imu.pitch_rate = r.pitch_rate + c.imu_rate_noise * rng[8].standardNormal();
       s.imu.roll_rate = r.roll_rate + c.imu_rate_noise * rng[9].standardNormal();
+    }
+    if (c.upper_imu) {
+      s.has_upper_imu = true;
+      s.upper_imu.roll = r.upper_roll + c.upper_imu_angle_noise * rng[13].standardNormal();
+      s.upper_imu.pitch = r.upper_pitch + c.upper_imu_angle_noise * rng[14].standardNormal();
+      s.upper_imu.roll_rate = r.upper_roll_rate + c.upper_imu_rate_noise * rng[15].standardNormal();
+      s.upper_imu.pitch_rate = r.upper_pitch_rate + c.upper_imu_rate_noise * rng[16].standardNormal();
+      s.upper_yaw_rate = r.upper_yaw_rate + c.upper_imu_rate_noise * rng[17].standardNormal();
     }
     out.push_back(s);
   }

@@ -28,11 +28,14 @@ struct SensorConfig {
   bool imu = false;                  // undercarriage IMU present
   double imu_angle_noise = 0;        // [rad]
   double imu_rate_noise = 0;         // [rad/s]
+  bool upper_imu = false;            // IMU on the upper structure present
+  double upper_imu_angle_noise = 0;  // [rad]
+  double upper_imu_rate_noise = 0;   // [rad/s]
 };
 
 // Keys: sample_rate, stroke_noise, stroke_resolution, stroke_bias [3], joint_accel (bool),
 // joint_accel_noise, imu {enabled, angle_noise, rate_noise}: all required (strict); optional
-// encoders {enabled, noise, resolution}.
+// encoders {enabled, noise, resolution}, upper_imu {enabled, angle_noise, rate_noise}.
 SensorConfig ReadSensorConfig(const YamlMap& map);
 
 // Samples the truth records (t = 0 onwards) at the sensor rate. Throws std::invalid_argument

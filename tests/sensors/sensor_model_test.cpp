@@ -115,5 +115,37 @@ TEST(SensorModel, EncodersReproduceTheCylinderLengths) {
   EXPECT_THROW(SampleSensors(truth, 1000, c, 1, nullptr), std::invalid_argument);
 }
 
+// The upper-structure IMU on a swinging machine: its gyro yaw rate is the swing rate plus the
+// base's yaw rate (the swing's reaction turns the undercarriage on its regularised friction), and
+// its roll and pitch are the base's turned by the swing angle (small angles).
+TEST(SensorModel, UpperImuSeesTheSwing) {
+  const ExcavatorModel m = testing::BundledModel("paper_scale");
+  const Scenario sc = testing::ParseScenario(
+      testing::ScenarioText("kinematic", "[0.020, 0.025, 0.020]", 0.6, 0.2, 1000, 1e-7, "",
+                            "friction: true, damping: true", "amplitude_deg: 10, frequency: 1.0"),
+      m);
+  const ExcavatorSystem sys(m, sc);
+  const SimulationResult res = Simulate(sys);
+  ASSERT_TRUE(res.ok) << res.failure;
+  SensorConfig c = Exact(100);
+  c.imu = true;
+  c.upper_imu = true;
+  const auto s = SampleSensors(res.records, 1000, c, 3);
+  double max_rate = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const TruthRecord& r = res.records[10 * k];
+    ASSERT_TRUE(s[k].has_upper_imu);
+    // Tilts below 0.01 rad couple the rates at 1e-4 of them.
+    EXPECT_NEAR(s[k].upper_yaw_rate, r.joints.swing_rate + r.yaw_rate, 1e-4) << r.t;
+    const double psi = r.joints.swing;
+    // Small-angle composition of the base's tilt with the swing (angles below 0.01 rad: the
+    // neglected second-order terms stay below 1e-4 rad).
+    EXPECT_NEAR(s[k].upper_imu.roll, r.roll * std::cos(psi) + r.pitch * std::sin(psi), 1e-4) << r.t;
+    EXPECT_NEAR(s[k].upper_imu.pitch, -r.roll * std::sin(psi) + r.pitch * std::cos(psi), 1e-4) << r.t;
+    max_rate = std::max(max_rate, std::abs(s[k].upper_yaw_rate));
+  }
+  EXPECT_GT(max_rate, 0.5);  // it did swing (2 pi f A = 1.1 rad/s peak)
+}
+
 }  // namespace
 }  // namespace tiplab
