@@ -125,17 +125,26 @@ void MassKinematics::motion(const MechanismState& s, double swing_rate, double s
   }
 }
 
-void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_inertia,
-                                      MassMotion* out) const {
+void MassKinematics::linkAccelerations(const MechanismState& s, double al[kNumLinks],
+                                       Eigen::Vector2d oa[kNumLinks]) const {
   const double al_arm = s.qdd[0] + s.qdd[1];
-  const double al[kNumLinks] = {s.qdd[0], al_arm, al_arm + s.qdd[2], al_arm + s.rocker_dd,
-                                al_arm + s.link_dd};
-  Eigen::Vector2d oa[kNumLinks];
+  al[0] = s.qdd[0];
+  al[1] = al_arm;
+  al[2] = al_arm + s.qdd[2];
+  al[3] = al_arm + s.rocker_dd;
+  al[4] = al_arm + s.link_dd;
   oa[0].setZero();
   oa[1] = al[0] * J(r_arm_);
   oa[2] = oa[1] + al[1] * J(r_bucket_);
   oa[3] = oa[1] + al[1] * J(r_rocker_);
   oa[4] = oa[3] + al[3] * J(r_link_);
+}
+
+void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_inertia,
+                                      MassMotion* out) const {
+  double al[kNumLinks];
+  Eigen::Vector2d oa[kNumLinks];
+  linkAccelerations(s, al, oa);
   BodyMotions& b = out->bodies;
   for (int i = 0; i < kNumBodies; ++i) {
     b[i].p = p_u_[i];
@@ -156,15 +165,9 @@ void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_i
 
 ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
                                          bool rotational_inertia) const {
-  const double al_arm = s.qdd[0] + s.qdd[1];
-  const double al[kNumLinks] = {s.qdd[0], al_arm, al_arm + s.qdd[2], al_arm + s.rocker_dd,
-                                al_arm + s.link_dd};
+  double al[kNumLinks];
   Eigen::Vector2d oa[kNumLinks];
-  oa[0].setZero();
-  oa[1] = al[0] * J(r_arm_);
-  oa[2] = oa[1] + al[1] * J(r_bucket_);
-  oa[3] = oa[1] + al[1] * J(r_rocker_);
-  oa[4] = oa[3] + al[3] * J(r_link_);
+  linkAccelerations(s, al, oa);
   // Undercarriage and upper structure do not accelerate at zero rates.
   ZmpSums sums;
   for (int i = 0; i < kNumLinks; ++i) {

@@ -39,6 +39,11 @@ class MassKinematics {
   const std::array<double, kNumBodies>& masses() const { return masses_; }
 
  private:
+  // Absolute angular accelerations al of the five links and accelerations oa of their origins
+  // in the side plane, at zero rates (the parts linear in the joint accelerations).
+  void linkAccelerations(const MechanismState& s, double al[kNumLinks],
+                         Eigen::Vector2d oa[kNumLinks]) const;
+
   // Reference geometry (side plane of S, reference pose).
   Eigen::Vector2d a1_;                       // boom foot, fixed in S
   Eigen::Vector2d d_arm_, d_bucket_, d_rocker_, d_link_;  // origin offsets in the parent

@@ -43,15 +43,15 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
   const SweepPoint& p = e.points[id.point];
   c.point_label = p.label;
   const std::string tag = e.file + " (case " + std::to_string(id.index) + ": " + p.label + ")";
-  const auto model_text = [&](const YAML::Node& n, const std::string& root,
-                              const std::string& file) {
-    const YAML::Node m = Apply(n, p, root, tag);
+  const auto parse = [&](const YAML::Node& m, const std::string& file) {
     YAML::Emitter out;
     out << m;
     return ParseModel(out.c_str(), p.settings.empty() ? file : file + " as swept in " + tag);
   };
-  c.model = model_text(e.model, "model", e.model_file);
-  c.estimator_model = model_text(e.estimator_model, "estimator_model", e.estimator_model_file);
+  const YAML::Node model = Apply(e.model, p, "model", tag);
+  c.model = parse(model, e.model_file);
+  c.estimator_model =
+      parse(Apply(e.estimator_model, p, "estimator_model", tag), e.estimator_model_file);
   const YAML::Node scen = Apply(e.scenarios[id.scenario], p, "scenario", tag);
   c.scenario = ReadScenario(MapOf(scen, e.scenario_sources[id.scenario], "scenario"), c.model);
   const YAML::Node sens = Apply(e.sensors, p, "sensors", tag);
@@ -84,7 +84,7 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
     c.estimators.push_back(r);
   }
   c.seed = CaseSeed(e, id);
-  c.physical_key = CanonicalYaml(Apply(e.model, p, "model", tag)) + "|" + CanonicalYaml(scen);
+  c.physical_key = CanonicalYaml(model) + "|" + CanonicalYaml(scen);
   return c;
 }
 

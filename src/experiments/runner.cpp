@@ -129,7 +129,8 @@ Json MetricsJson(const EstimatorMetrics& m) {
               {"false_alarms", m.false_alarms}};
 }
 
-void RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,
+// Returns whether the case's simulation succeeded.
+bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,
              TruthCache& cache, InputsCache& inputs) {
   const CaseInputs c = inputs.get(e, CaseOf(e, index));
   const auto truth = cache.get(c.physical_key);
@@ -188,6 +189,7 @@ void RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
   }
   j["estimators"] = ests;
   WriteFileAtomically(out_dir + "/cases/" + CaseName(index) + ".json", j.dump(1) + "\n");
+  return truth->ok;
 }
 
 void PrepareOutputDir(const ExperimentSpec& e, const std::string& out) {
@@ -245,7 +247,7 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
   });
   TruthCache cache;
   InputsCache inputs;
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> next{0}, done{0}, failed{0};
   std::mutex err_mutex, print_mutex;
   std::string first_error;
   const bool tty = o.progress && isatty(fileno(stderr));
@@ -272,7 +274,7 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       try {
-        RunCase(e, todo[k], o.out_dir, cache, inputs);
+        if (!RunCase(e, todo[k], o.out_dir, cache, inputs)) ++failed;
       } catch (const std::exception& ex) {
         std::lock_guard<std::mutex> lock(err_mutex);
         if (first_error.empty()) first_error = fmt::format("case {}: {}", todo[k], ex.what());
@@ -288,12 +290,7 @@ RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& o) {
   if (!first_error.empty()) throw std::runtime_error(first_error);
   sum.cases_run = todo.size();
   sum.simulations = cache.simulations;
-  for (std::size_t i : todo) {
-    std::ifstream in(o.out_dir + "/cases/" + CaseName(i) + ".json");
-    Json j;
-    in >> j;
-    if (!j.value("simulation_ok", false)) ++sum.cases_failed;
-  }
+  sum.cases_failed = failed;
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return sum;
 }
