@@ -7,6 +7,7 @@
 #   estimation/  on-board estimators (CoG, ZMP, SCZMP, Kalman ZMP), filters, noise (no Simbody)
 #   sensors/     what the machine measures, sampled from a recorded ground truth
 #   experiments/ experiment files, sweeps, the case runner, metrics, reports
+#   analysis/    static analyses of a model: the ISO 10567 lift-capacity chart (no Simbody)
 #   cli/         the tiplab command-line program (thin)
 #   sundials/    tiplab_sundials: CVODE/IDA in a symbol-isolated shared library (own CMakeLists)
 #   validation/  tiplab_validation: Andrews' squeezer, Simbody vs the published DAE (own CMakeLists)
@@ -22,6 +23,7 @@ include(dynamics/sources.cmake)
 include(estimation/sources.cmake)
 include(sensors/sources.cmake)
 include(experiments/sources.cmake)
+include(analysis/sources.cmake)
 
 # Provenance: the git revision is read at configure time; committing re-runs the configuration.
 execute_process(COMMAND git describe --always --dirty --abbrev=12

@@ -86,6 +86,12 @@ set_tests_properties(Results.CommittedTablesAreCurrent PROPERTIES LABELS full TI
 add_test(NAME Bundled.ModelsAndExperimentsValidate
   COMMAND sh -c "$<TARGET_FILE:tiplab_cli> check ${PROJECT_SOURCE_DIR}/models/*.yaml ${PROJECT_SOURCE_DIR}/experiments/*.yaml")
 set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quick)
+# The static lift chart; its command test runs the built `tiplab liftchart`.
+tiplab_add_test(analysis_tests quick
+  analysis/lift_chart_test.cpp
+  common/text_escape_test.cpp)
+target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
+add_dependencies(analysis_tests tiplab_cli)
 tiplab_add_test(sensors_tests quick
   sensors/sensor_model_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full

@@ -16,5 +16,6 @@ Action AddRunCommand(CLI::App& app);
 Action AddMergeCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);
 Action AddValidateCommand(CLI::App& app);
+Action AddLiftChartCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

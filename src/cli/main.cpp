@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   actions.push_back(tiplab::cli::AddMergeCommand(app));
   actions.push_back(tiplab::cli::AddReportCommand(app));
   actions.push_back(tiplab::cli::AddValidateCommand(app));
+  actions.push_back(tiplab::cli::AddLiftChartCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

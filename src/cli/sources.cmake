@@ -4,5 +4,6 @@ target_sources(tiplab_cli PRIVATE
   cli/experiment_commands.cpp
   cli/simulate_command.cpp
   cli/validate_command.cpp
+  cli/liftchart_command.cpp
 )
 

@@ -1,4 +1,5 @@
 target_sources(tiplab PRIVATE
   common/input_error.cpp
   common/yaml_reader.cpp
+  common/text_escape.cpp
 )

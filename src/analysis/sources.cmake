@@ -1,0 +1,4 @@
+target_sources(tiplab PRIVATE
+  analysis/lift_chart.cpp
+  analysis/lift_chart_report.cpp
+)

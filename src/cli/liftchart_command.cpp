@@ -1,0 +1,125 @@
+// tiplab liftchart: the static ISO 10567 lift-capacity chart of a model.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/lift_chart.h"
+#include "analysis/lift_chart_report.h"
+#include "cli/commands.h"
+#include "common/build_info.h"
+#include "common/input_error.h"
+#include "experiments/output_files.h"
+#include "model/model_loader.h"
+
+namespace tiplab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A grid axis from the command line: non-empty, finite, strictly increasing.
+void CheckAxis(const char* option, const std::vector<double>& v, bool positive) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) throw InputError(fmt::format("{}: value {} is not finite", option, i + 1));
+    if (positive && v[i] <= 0) {
+      throw InputError(fmt::format("{}: a radius must be positive (got {})", option, v[i]));
+    }
+    if (i > 0 && v[i] <= v[i - 1]) {
+      throw InputError(fmt::format("{}: values must increase strictly ({} after {})", option, v[i],
+                                   v[i - 1]));
+    }
+  }
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+Action AddLiftChartCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "liftchart", "Static lift-capacity chart (ISO 10567: tipping and hydraulic limits)");
+  struct Opts {
+    std::string model, out;
+    std::vector<double> radii, heights;
+    bool with_bucket = false, plots = true;
+  };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("model", o->model, "model file (YAML)")->required();
+  cmd->add_option("--out", o->out, "output folder (created; refused if another command made it)")
+      ->required();
+  cmd->add_option("--radii", o->radii, "load-point radii from the swing axis [m] (default: the reach in round steps)");
+  cmd->add_option("--heights", o->heights, "load-point heights above the ground [m] (default: the reach in round steps)");
+  cmd->add_flag("--with-bucket", o->with_bucket, "keep the bucket on (its mass counts); default removed");
+  cmd->add_flag("!--no-plots", o->plots, "skip the plot");
+  return [cmd, o]() -> int {
+    if (!cmd->parsed()) return -1;
+    try {
+      if (o->out.empty()) throw InputError("--out: an output folder is required (got an empty path)");
+      if (cmd->count("--radii")) CheckAxis("--radii", o->radii, true);
+      if (cmd->count("--heights")) CheckAxis("--heights", o->heights, false);
+      const ExcavatorModel model = LoadModel(o->model);
+      LiftChartOptions opts;
+      opts.with_bucket = o->with_bucket;
+      LiftChartGrid grid = DefaultLiftChartGrid(LiftChartCalculator(model, opts));
+      if (cmd->count("--radii")) grid.radii = o->radii;
+      if (cmd->count("--heights")) grid.heights = o->heights;
+      if (grid.radii.empty() || grid.heights.empty()) {
+        throw InputError("the lift-chart grid is empty (give --radii and --heights)");
+      }
+      // Only a folder this command made (or a new/empty one) is written into.
+      if (fs::exists(o->out) && !fs::is_directory(o->out)) {
+        throw InputError(fmt::format("--out {}: exists and is not a folder", o->out));
+      }
+      if (fs::exists(o->out) && !fs::is_empty(o->out) && !fs::exists(o->out + "/liftchart.json")) {
+        throw InputError(fmt::format(
+            "--out {}: the folder holds files of another command; choose a new folder", o->out));
+      }
+      fs::create_directories(o->out);
+      const LiftChart chart = ComputeLiftChart(model, grid, opts);
+      const std::string model_text = ReadText(o->model);
+      WriteFileAtomically(o->out + "/model.yaml", model_text);
+      WriteFileAtomically(o->out + "/liftchart.csv", LiftChartCsv(chart));
+      WriteFileAtomically(o->out + "/liftchart.md", LiftChartMarkdown(chart));
+      WriteFileAtomically(o->out + "/liftchart.tex", LiftChartTex(chart));
+      nlohmann::ordered_json meta;
+      meta["command"] = "liftchart";
+      meta["model"] = model.name;
+      meta["model_hash"] = HashText(model_text);
+      meta["with_bucket"] = opts.with_bucket;
+      meta["gravity"] = opts.gravity;
+      meta["tipping_fraction"] = opts.tipping_fraction;
+      meta["hydraulic_fraction"] = opts.hydraulic_fraction;
+      meta["radii"] = grid.radii;
+      meta["heights"] = grid.heights;
+      meta["git_revision"] = GitRevision();
+      WriteFileAtomically(o->out + "/liftchart.json", meta.dump(2) + "\n");
+      std::cout << LiftChartMarkdown(chart);
+      if (o->plots && fs::exists("/usr/bin/python3")) {
+        const std::string script = std::string(SourceDir()) + "/tools/plot_liftchart.py";
+        const std::string call = "/usr/bin/python3 '" + script + "' '" + o->out + "/liftchart.csv' '" +
+                                 o->out + "/liftchart.png' > '" + o->out + "/plot.log' 2>&1";
+        if (!fs::exists(script) || std::system(call.c_str()) != 0) {
+          std::cerr << "warning: plotting failed (see " << o->out << "/plot.log)\n";
+        }
+      }
+      std::cout << "wrote " << o->out << "/liftchart.{csv,md,tex,json}\n";
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+    return 0;
+  };
+}
+
+}  // namespace tiplab::cli
