@@ -7,7 +7,7 @@
 #   estimation/  on-board estimators (CoG, ZMP, SCZMP, Kalman ZMP), filters, noise (no Simbody)
 #   sensors/     what the machine measures, sampled from a recorded ground truth
 #   experiments/ experiment files, sweeps, the case runner, metrics, reports
-#   analysis/    static analyses of a model: the ISO 10567 lift-capacity chart (no Simbody)
+#   analysis/    the ISO 10567 lift-capacity chart (kinematics only) and its check on the ground truth
 #   cli/         the tiplab command-line program (thin)
 #   sundials/    tiplab_sundials: CVODE/IDA in a symbol-isolated shared library (own CMakeLists)
 #   validation/  tiplab_validation: Andrews' squeezer, Simbody vs the published DAE (own CMakeLists)

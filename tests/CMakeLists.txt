@@ -92,6 +92,9 @@ tiplab_add_test(analysis_tests quick
   common/text_escape_test.cpp)
 target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 add_dependencies(analysis_tests tiplab_cli)
+tiplab_add_test(analysis_truth_tests full
+  analysis/lift_verification_test.cpp)
+target_include_directories(analysis_truth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 tiplab_add_test(sensors_tests quick
   sensors/sensor_model_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full

@@ -123,6 +123,9 @@ LiftPointResult LiftChartCalculator::evaluateAt(const LiftPosture& posture,
   }
   const Eigen::Vector3d com_U = moment / mass;
   const Eigen::Vector3d load_U = loadPointInU(j, swing);
+  r.machine_mass = mass;
+  r.machine_com_U = com_U;
+  r.load_point_U = load_U;
 
   // Tipping: weight and load balance about the tipping line (a horizontal line in U).
   const Undercarriage& uc = model_.undercarriage;

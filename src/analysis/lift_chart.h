@@ -55,6 +55,9 @@ struct LiftPointResult {
   double tipping_load = 0;    // static tipping load [N]; +inf if the load cannot tip the machine
   double tipping_lever = 0;   // load point beyond the tipping line [m] (<= 0: cannot tip)
   double machine_lever = 0;   // machine's mass centre inside the tipping line [m]
+  double machine_mass = 0;    // what the machine weighs here (bucket left out unless kept) [kg]
+  Eigen::Vector3d machine_com_U = Eigen::Vector3d::Zero();  // its mass centre, in U [m]
+  Eigen::Vector3d load_point_U = Eigen::Vector3d::Zero();   // C4 in U [m]
   CylinderLimit boom, arm;
   double hydraulic_load = 0;  // min of the cylinders' limits [N]
   std::string hydraulic_limit;  // "boom" or "arm"

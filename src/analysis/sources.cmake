@@ -1,4 +1,6 @@
 target_sources(tiplab PRIVATE
   analysis/lift_chart.cpp
   analysis/lift_chart_report.cpp
+  analysis/lift_verification.cpp
+  analysis/lift_verification_report.cpp
 )

@@ -12,6 +12,7 @@
 
 #include "analysis/lift_chart.h"
 #include "analysis/lift_chart_report.h"
+#include "analysis/lift_verification_report.h"
 #include "cli/commands.h"
 #include "common/build_info.h"
 #include "common/input_error.h"
@@ -52,7 +53,8 @@ Action AddLiftChartCommand(CLI::App& app) {
   struct Opts {
     std::string model, out;
     std::vector<double> radii, heights;
-    bool with_bucket = false, plots = true;
+    bool with_bucket = false, plots = true, verify = false;
+    double verify_duration = LiftVerificationOptions{}.duration;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("model", o->model, "model file (YAML)")->required();
@@ -62,6 +64,10 @@ Action AddLiftChartCommand(CLI::App& app) {
   cmd->add_option("--heights", o->heights, "load-point heights above the ground [m] (default: the reach in round steps)");
   cmd->add_flag("--with-bucket", o->with_bucket, "keep the bucket on (its mass counts); default removed");
   cmd->add_flag("!--no-plots", o->plots, "skip the plot");
+  cmd->add_flag("--verify", o->verify,
+                "check the static tipping load of a few chart points on the Simbody ground truth");
+  cmd->add_option("--verify-duration", o->verify_duration, "load ramp of each check [s]")
+      ->check(CLI::PositiveNumber);
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     try {
@@ -114,6 +120,25 @@ Action AddLiftChartCommand(CLI::App& app) {
         }
       }
       std::cout << "wrote " << o->out << "/liftchart.{csv,md,tex,json}\n";
+      if (o->verify) {
+        LiftVerificationOptions vo;
+        vo.duration = o->verify_duration;
+        std::vector<LiftVerification> checks;
+        for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(
+                 model, grid, [] { LiftChartOptions b; b.with_bucket = true; return b; }()))) {
+          checks.push_back(VerifyTippingLoad(model, p.radius, p.height, p.direction, vo));
+          const LiftVerification& v = checks.back();
+          std::cout << fmt::format("verified over the {} at ({:.3f} m, {:.3f} m): static {:.1f} N, "
+                                   "simulated {:.1f} N ({:+.2f} %), {:.1f} s wall\n",
+                                   LiftDirectionName(p.direction), p.radius, p.height,
+                                   v.static_result.tipping_load, v.simulated_load,
+                                   100 * v.relative_difference, v.wall_seconds);
+        }
+        WriteFileAtomically(o->out + "/verification.csv", LiftVerificationCsv(checks));
+        const std::string md = LiftVerificationMarkdown(model.name, "the model's ground", checks, vo);
+        WriteFileAtomically(o->out + "/verification.md", md);
+        std::cout << md;
+      }
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
       return 2;

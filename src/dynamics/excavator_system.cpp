@@ -1,5 +1,7 @@
 #include "dynamics/excavator_system.h"
 
+#include "dynamics/point_load_force.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -266,7 +268,26 @@ ExcavatorSystem::ExcavatorSystem(const ExcavatorModel& model, const Scenario& sc
   buildBodies();
   buildContact();
   buildDrives();
+  AddPointLoadForce(*this, forces_);
   assemble();
+}
+
+SimTK::Vec3 ExcavatorSystem::stationOnBody(BodyIndex b, const Eigen::Vector3d& p_S) const {
+  // Body frames: U and S at their own origins; every link at its proximal pin in the side plane,
+  // with S's axes at the reference pose (buildBodies).
+  const MechanismPins& p = model_.pins;
+  const Vec3 q(p_S.x(), p_S.y(), p_S.z());
+  const auto pin = [&](const PlanePoint& j) { return q - Vec3(j.x(), model_.mechanism_y, j.y()); };
+  switch (b) {
+    case BodyIndex::kUndercarriage:
+    case BodyIndex::kUpper: return q;
+    case BodyIndex::kBoom: return pin(p.boom_foot);
+    case BodyIndex::kArm: return pin(p.arm_pivot);
+    case BodyIndex::kBucket: return pin(p.bucket_pivot);
+    case BodyIndex::kRocker: return pin(p.rocker_pivot);
+    case BodyIndex::kConnectingLink: return pin(p.rocker_link);
+  }
+  return q;
 }
 
 ExcavatorSystem::~ExcavatorSystem() = default;

@@ -61,6 +61,8 @@ class ExcavatorSystem {
   SimTK::Vec3 gravity() const { return gravity_; }  // in W [m/s^2]
   ContactSwitches contactSwitches() const { return switches_; }
   bool swingIsLocked() const { return scenario_.swing_amplitude == 0.0; }
+  // A point given in S coordinates at the reference pose, as a station of the body's frame.
+  SimTK::Vec3 stationOnBody(BodyIndex b, const Eigen::Vector3d& p_S) const;
 
   // Contact force on U at each point, in W [N] (the same law the integrator sees).
   void calcContactForces(const SimTK::State& s, std::vector<SimTK::Vec3>& f_W,

@@ -6,8 +6,10 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/yaml_reader.h"
+#include "dynamics/point_load.h"
 #include "dynamics/stroke_command.h"
 #include "model/excavator_model.h"
 
@@ -52,6 +54,9 @@ struct Scenario {
   double slope_roll = 0;   // rotation about x [rad]
   double payload_mass = 0;             // [kg], rigidly in the bucket
   Eigen::Vector3d payload_com{0, 0, 0};  // in S at the reference pose [m]
+  // External loads along gravity (dynamics/point_load.h). Set by programs (the lift-chart
+  // verification); a scenario file has no key for them yet.
+  std::vector<PointLoad> point_loads;
   double gravity = 9.80665;            // [m/s^2]
   // The run ends as a tip-over once the undercarriage tilts beyond this (records are kept);
   // past it the grid under the tracks is no longer the only contact a real machine has.

@@ -4,6 +4,7 @@ target_sources(tiplab PRIVATE
   dynamics/cvode_adapter.cpp
   dynamics/excavator_system.cpp
   dynamics/hydraulic_cylinder.cpp
+  dynamics/point_load_force.cpp
   dynamics/scenario.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp

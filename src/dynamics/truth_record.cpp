@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "dynamics/point_load_force.h"
+
 namespace tiplab {
 
 using SimTK::Vec3;
@@ -115,8 +117,16 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     r.com_v[i] = ToEigen(v);
     r.com_a[i] = ToEigen(a);
   }
+  // External loads (dynamics/point_load.h) push on the bodies besides gravity and the ground:
+  // the ground supplies the dynamics' wrench less theirs.
+  for (const AppliedLoad& l : CalcPointLoads(sys, s)) {
+    r.external_force_W += l.force_W;
+    r.external_moment_W += l.point_W.cross(l.force_W);
+  }
+  dyn_f -= r.external_force_W;
+  dyn_m -= r.external_moment_W;
   r.zmp_W = PlanePoint0(dyn_f, dyn_m);
-  r.newton_residual = (force + mg - ma).norm();
+  r.newton_residual = (force + mg + r.external_force_W - ma).norm();
 
   r.joints = sys.readJoints(s);
   r.cylinders = sys.readCylinders(s);

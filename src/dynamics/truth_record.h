@@ -38,7 +38,10 @@ struct TruthRecord {
   std::array<CylinderReading, 3> cylinders;
   double kinetic_energy = 0, potential_energy = 0;  // gravity + ground elastic [J]
   double constraint_error = 0;                      // max |loop-closure error| [m]
-  double newton_residual = 0;  // |sum f_contact + M g - sum m a_com| [N]
+  // External loads (scenario point_loads): total force and its moment about W's origin [N, N m].
+  Eigen::Vector3d external_force_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d external_moment_W = Eigen::Vector3d::Zero();
+  double newton_residual = 0;  // |sum f_contact + M g + f_external - sum m a_com| [N]
 };
 
 // Measures a state realized to Stage::Acceleration.
