@@ -106,7 +106,16 @@ LiftVerification VerifyTippingLoad(const ExcavatorModel& model, double radius, d
   });
   v.wall_seconds = res.stats.wall_seconds;
   if (!v.reached) {
-    v.failure = res.ok ? "the point of no return was not passed" : res.failure;
+    if (!res.ok) {
+      v.failure = res.failure;
+    } else if (res.tipover_time >= 0) {
+      v.failure = fmt::format("tilted past the stop at t = {:.3f} s (load {:.1f} N) before the "
+                              "point of no return: the edge sank into the ground",
+                              res.tipover_time, load.forceAt(res.tipover_time));
+    } else {
+      v.failure = fmt::format("the point of no return was not passed by {:.2f} x the static load",
+                              o.overload);
+    }
     return v;
   }
   v.simulated_load = load.forceAt(v.time);
