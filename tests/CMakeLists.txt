@@ -57,6 +57,13 @@ add_test(NAME GnuParallel.ShardedSweepMergesToTheSingleRun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/gnu_parallel_test.sh $<TARGET_FILE:tiplab_cli>
           ${CMAKE_CURRENT_SOURCE_DIR}/experiments/data/tiny_experiment.yaml)
 set_tests_properties(GnuParallel.ShardedSweepMergesToTheSingleRun PROPERTIES LABELS full TIMEOUT 300)
+# A private single-node Slurm (installed when missing, started and stopped by the script) runs
+# scripts/slurm/submit.sh: the merged array equals the single run; a failed shard stops the merge.
+# Needs root; skipped (exit 77) without. About a minute.
+add_test(NAME Slurm.SubmittedSweepMergesToTheSingleRun
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_e2e_test.sh $<TARGET_FILE:tiplab_cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.SubmittedSweepMergesToTheSingleRun PROPERTIES
+  LABELS "full;slurm" SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # tiplab_sundials: solver unit tests, the one-process isolation test (built with either library
 # first on the link line) and the exported-symbol check.
