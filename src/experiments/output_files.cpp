@@ -10,10 +10,28 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-
-
+#include <system_error>
 
 namespace tiplab {
+namespace {
+
+// The experiment file as experiment.json records it: relative to the root of the checkout that
+// holds it (the nearest parent folder with a .git entry), else absolute; symlinks resolved.
+// So `experiments/x.yaml`, `./experiments/x.yaml` and `/abs/repo/experiments/x.yaml` give the
+// same bytes, in any clone of the project and from any working directory.
+std::string RecordedExperimentPath(const std::string& file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(file), ec);
+  if (ec) return file;  // loaded a moment ago, so this does not happen; keep the typed form then
+  for (fs::path dir = p.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / ".git", ec)) return p.lexically_relative(dir).generic_string();
+    if (dir == dir.root_path()) break;
+  }
+  return p.generic_string();
+}
+
+}  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -39,7 +57,7 @@ void WriteProvenance(const ExperimentSpec& e, const std::string& out) {
   nlohmann::ordered_json id;
   id["name"] = e.name;
   id["hash"] = HashText(e.canonical);
-  id["experiment_file"] = e.file;
+  id["experiment_file"] = RecordedExperimentPath(e.file);
   id["cases"] = e.caseCount();
   id["paper_claims"] = e.paper_claims;
   WriteFileAtomically(out + "/experiment.json", id.dump(2) + "\n");

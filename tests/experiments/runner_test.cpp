@@ -166,5 +166,31 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
   EXPECT_THAT(bad.output, HasSubstr("expected I/N"));
 }
 
+// experiment.json names the experiment file the same way however the path was typed (relative
+// from two working directories, absolute, with `..`): relative to the checkout that holds it.
+// A shard with no cases (12 cases, shard 999/1000) writes experiment.json and simulates nothing.
+TEST_F(RunnerTest, ExperimentJsonDoesNotDependOnHowThePathIsTyped) {
+  const fs::path cwd = fs::current_path();
+  const auto idFile = [&](const fs::path& from, const std::string& typed, const std::string& out) {
+    fs::current_path(from);
+    const Result r = Tiplab("run " + typed + " --out " + dir(out) + " --shard 999/1000 --quiet");
+    fs::current_path(cwd);
+    EXPECT_EQ(r.exit_code, 0) << typed << "\n" << r.output;
+    return Slurp(dir(out) + "/experiment.json");
+  };
+  const fs::path src = TIPLAB_SOURCE_DIR;
+  const std::string rel = idFile(src, "tests/experiments/data/tiny_experiment.yaml", "rel");
+  EXPECT_EQ(idFile(src / "tests", "experiments/data/tiny_experiment.yaml", "rel2"), rel);
+  EXPECT_EQ(idFile(root_, kTiny, "abs"), rel);
+  EXPECT_EQ(idFile(root_, src.string() + "/tests/../tests/experiments/data/tiny_experiment.yaml", "dots"), rel);
+  if (fs::exists(src / ".git")) {
+    EXPECT_THAT(rel, HasSubstr("\"experiment_file\": \"tests/experiments/data/tiny_experiment.yaml\""));
+  }
+  // Outside any checkout: the absolute path, symlinks resolved.
+  const std::string copy = Variant(root_, "name: tiny", "name: tiny");
+  EXPECT_THAT(idFile(root_, "variant.yaml", "outside"),
+              HasSubstr("\"experiment_file\": \"" + fs::canonical(copy).generic_string() + "\""));
+}
+
 }  // namespace
 }  // namespace tiplab
