@@ -14,8 +14,13 @@ if [ ! -f "$work/jobs" ]; then
   echo "status: no $work/jobs: nothing was submitted for ${1%/} by scripts/slurm/submit.sh" >&2
   exit 2
 fi
+experiment="" out="" shards="" array_job="" merge_job=""
 # shellcheck source=/dev/null
 source "$work/jobs"  # experiment, out, shards, array_job, merge_job (written by submit.sh)
+if [ -z "$shards" ] || [ -z "$array_job" ] || [ -z "$merge_job" ]; then
+  echo "status: $work/jobs is incomplete" >&2
+  exit 2
+fi
 
 # Our jobs still known to Slurm, one line per array task: "<id> <STATE>".
 queue=""
@@ -66,10 +71,8 @@ done
 log="$work/logs/merge_${merge_job}.out"
 rc="$(recorded_rc "$work/status/merge.rc" "$merge_job")"
 q="$(queued_state "$merge_job")"
-merged=0
 if [ "$rc" = 0 ]; then
   echo "merge: done -> $out"
-  merged=1
 elif [ -n "$rc" ]; then
   echo "merge: FAILED with exit $rc (log: $log)"
   show_log_tail "$log"

@@ -231,8 +231,8 @@ run_child "$scratch/ok.txt" scripts/slurm/submit.sh "$experiment_rel" "$shards" 
 cat "$scratch/ok.txt"
 [ "$rc" = 0 ] || fail "submit.sh --wait exited $rc on the good sweep"
 grep -q "^result: merged into $scratch/ok\$" "$scratch/ok.txt" || fail "no 'result: merged' line"
-[ "$(ls "$scratch/ok.slurm/logs" | grep -c '^shard_.*\.out$')" = "$shards" ] ||
-  fail "expected $shards shard logs in $scratch/ok.slurm/logs"
+logs=("$scratch"/ok.slurm/logs/shard_*.out)
+[ ${#logs[@]} = "$shards" ] || fail "expected $shards shard logs in $scratch/ok.slurm/logs"
 diff -r -x provenance.json "$scratch/single" "$scratch/ok" ||
   fail "the merged Slurm sweep differs from the one-process run"
 say "1/3: $shards Slurm shards and the dependent merge gave the one-process run's bytes"
@@ -263,8 +263,9 @@ scripts/slurm/status.sh "$scratch/bad" > "$scratch/bad_final.txt" || rc=$?
 cat "$scratch/bad_final.txt"
 [ "$rc" = 1 ] || fail "status.sh exited $rc after the failure (expected 1)"
 grep -q "^merge: not run" "$scratch/bad_final.txt" || fail "the status does not say the merge was not run"
-[ ! -e "$scratch/bad/experiment.json" ] && [ ! -e "$scratch/bad.slurm/status/merge.rc" ] ||
+if [ -e "$scratch/bad/experiment.json" ] || [ -e "$scratch/bad.slurm/status/merge.rc" ]; then
   fail "the merge ran although shard 1 failed"
+fi
 say "2/3: shard 1 failed, the merge was cancelled without running, the status names shard 1"
 
 # --- 3. Fixed and submitted again (held, so that a second submission meets it in the queue):
@@ -276,8 +277,11 @@ rc=0
 run_child "$scratch/twice.txt" scripts/slurm/submit.sh "$experiment_rel" "$shards" \
   --out "$scratch/bad" --tiplab "$tiplab" --no-plots || rc=$?
 cat "$scratch/twice.txt"
-[ "$rc" = 2 ] && grep -q "of an earlier submission into $scratch/bad is still queued" "$scratch/twice.txt" ||
+if [ "$rc" != 2 ] || ! grep -q "of an earlier submission into $scratch/bad is still queued" "$scratch/twice.txt"; then
   fail "a second submission into a folder whose jobs are queued was not refused (exit $rc)"
+fi
+array_job="" merge_job=""
+# shellcheck source=/dev/null
 source "$scratch/bad.slurm/jobs"  # array_job, merge_job of the held submission
 scontrol release "$array_job" "$merge_job"
 for ((k = 0; ; k++)); do
