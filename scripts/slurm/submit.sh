@@ -120,15 +120,15 @@ echo "status: $root/scripts/slurm/status.sh $out"
 # Poll until decided. A verdict is taken only when two polls agree, so that a record written on
 # another node and not yet visible here (NFS caching) is not taken for a lost job.
 start=$SECONDS
-last=""
+previous=""
 while :; do
   rc=0
   report="$("$root/scripts/slurm/status.sh" "$out")" || rc=$?
   if [ "$rc" != 3 ]; then
-    [ "$last" = "$rc" ] && { echo "$report"; exit "$rc"; }
-    last="$rc"
+    [ "$previous" = "$rc" ] && { echo "$report"; exit "$rc"; }
+    previous="$rc"
   else
-    last=""
+    previous=""
   fi
   if [ "$timeout" -gt 0 ] && [ $((SECONDS - start)) -ge "$timeout" ]; then
     echo "$report"

@@ -80,9 +80,10 @@ our_processes() {
 
 # Of those, the job processes: not a daemon nor a daemon's helper (slurmctld's slurmscriptd).
 job_processes() {
-  local p pp
+  local p stat pp
   for p in $(our_processes); do
-    pp="$(ps -o ppid= -p "$p" 2> /dev/null | tr -d ' ')"
+    stat="$(cat "/proc/$p/stat" 2> /dev/null)" || continue  # "pid (comm) state ppid ..."
+    read -r _ pp _ <<< "${stat##*) }"
     printf '%s\n' "${pids[@]}" | grep -qxF -e "$p" -e "${pp:-none}" || echo "$p"
   done
   return 0
