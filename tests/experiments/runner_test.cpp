@@ -61,8 +61,10 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id keeps concurrent suites (two build trees, two users) out of each other's way.
     root_ = fs::temp_directory_path() /
-            ("tiplab_runner_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("tiplab_runner_" + std::to_string(::getpid()) + "_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
