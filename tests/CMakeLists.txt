@@ -96,11 +96,15 @@ set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quic
 # The static lift chart; its command test runs the built `tiplab liftchart`.
 tiplab_add_test(analysis_tests quick
   analysis/lift_chart_test.cpp
-  common/text_escape_test.cpp)
+  analysis/machine_pose_test.cpp
+  common/text_escape_test.cpp
+  common/csv_table_test.cpp)
 target_include_directories(analysis_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 add_dependencies(analysis_tests tiplab_cli)
 tiplab_add_test(analysis_truth_tests full
-  analysis/lift_verification_test.cpp)
+  analysis/lift_verification_test.cpp
+  analysis/animate_command_test.cpp)
+add_dependencies(analysis_truth_tests tiplab_cli)
 target_include_directories(analysis_truth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 tiplab_add_test(sensors_tests quick
   sensors/sensor_model_test.cpp)

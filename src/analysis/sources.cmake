@@ -1,6 +1,7 @@
 target_sources(tiplab PRIVATE
   analysis/lift_chart.cpp
   analysis/lift_chart_report.cpp
+  analysis/machine_pose.cpp
   analysis/lift_verification.cpp
   analysis/lift_verification_report.cpp
 )

@@ -17,5 +17,6 @@ Action AddMergeCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);
 Action AddValidateCommand(CLI::App& app);
 Action AddLiftChartCommand(CLI::App& app);
+Action AddAnimateCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   actions.push_back(tiplab::cli::AddReportCommand(app));
   actions.push_back(tiplab::cli::AddValidateCommand(app));
   actions.push_back(tiplab::cli::AddLiftChartCommand(app));
+  actions.push_back(tiplab::cli::AddAnimateCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,5 +5,6 @@ target_sources(tiplab_cli PRIVATE
   cli/simulate_command.cpp
   cli/validate_command.cpp
   cli/liftchart_command.cpp
+  cli/animate_command.cpp
 )
 
