@@ -3,7 +3,8 @@
 
 Usage: /usr/bin/python3 tools/drift_summary.py RUN_DIR...
 Prints, per run folder (truth.csv, metadata.json): integrator, accuracy, steps, wall time,
-max |E(t) - E(0)| with E = kinetic + potential energy [J], max kinetic energy [J] and max
+max |E(t) - E(0)| with E = kinetic + potential energy [J] (a balance in passive runs only: a
+driven run adds the cylinders' work, which is not recorded), max kinetic energy [J] and max
 constraint_error [m] over the records, as a Markdown table.
 """
 import json
@@ -22,11 +23,11 @@ def main() -> None:
     for d in map(Path, sys.argv[1:]):
         t = pd.read_csv(d / "truth.csv")
         meta = json.loads((d / "metadata.json").read_text())
-        e = t["kinetic_energy"] + t["potential_energy"]
+        e = t["passive_kinetic_energy"] + t["passive_potential_energy"]
         integ = meta.get("integrator", {})
         print(f"| {d.name} | {integ['method']} | {integ['accuracy']:g} "
               f"| {meta['ok']} | {integ['steps_taken']} | {meta['wall_seconds']:.3f} "
-              f"| {(e - e.iloc[0]).abs().max():.3e} | {t['kinetic_energy'].max():.3f} "
+              f"| {(e - e.iloc[0]).abs().max():.3e} | {t['passive_kinetic_energy'].max():.3f} "
               f"| {t['constraint_error'].max():.3e} |")
 
 

@@ -69,9 +69,9 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["records"] = res.records.size();
     meta["ok"] = res.ok;
     meta["failure"] = res.failure;
-    meta["first_front_liftoff"] = res.first_front_liftoff;
-    meta["first_rear_liftoff"] = res.first_rear_liftoff;
     meta["tipover_time"] = res.tipover_time;
+    // Tip-over events with a physical meaning (docs/ground-truth.md, "Tip-over events").
+    meta["events"] = TipEventsJson(res.events);
     const double hx = 0.5 * model.undercarriage.track_length;
     const double hy = 0.5 * (model.undercarriage.gauge + model.undercarriage.shoe_width);
     // Corners counter-clockwise seen from above, in U [m]; the loaded part of it per record is

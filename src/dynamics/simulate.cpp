@@ -142,8 +142,6 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
       const SimTK::State& s = stepper->AdvanceTo(t);
       t_now = stepper->time();
       TruthRecord r = MeasureTruth(sys, s);
-      if (out.first_front_liftoff < 0 && !r.front_edge_loaded) out.first_front_liftoff = r.t;
-      if (out.first_rear_liftoff < 0 && !r.rear_edge_loaded) out.first_rear_liftoff = r.t;
       const bool tipped = std::max(std::abs(r.pitch), std::abs(r.roll)) > sc.stop_tilt;
       if (on_record) on_record(r);
       out.records.push_back(std::move(r));
@@ -158,6 +156,7 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
     os << "at t = " << t_now << " s: " << e.what();
     out.failure = os.str();
   }
+  out.events = FindTipEvents(out.records, out.tipover_time);
   if (stepper) stepper->FillStats(out.stats);
   out.stats.simulated_seconds = out.records.empty() ? 0.0 : out.records.back().t;
   out.stats.wall_seconds =

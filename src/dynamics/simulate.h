@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dynamics/excavator_system.h"
+#include "dynamics/tip_events.h"
 #include "dynamics/truth_record.h"
 
 namespace tiplab {
@@ -29,9 +30,8 @@ struct SimulationResult {
   SimulationStats stats;
   bool ok = true;
   std::string failure;   // reason when !ok ("at t = ... s: ...")
-  double first_front_liftoff = -1;  // first record time with the front row unloaded [s]; -1 never
-  double first_rear_liftoff = -1;
   double tipover_time = -1;  // time the tilt passed the scenario's stop_tilt [s]; -1 never
+  TipEvents events;          // found over the records (dynamics/tip_events.h)
 };
 
 // `on_record` (optional) sees every record as it is made (for streaming output).

@@ -7,6 +7,7 @@ target_sources(tiplab PRIVATE
   dynamics/scenario.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp
+  dynamics/tip_events.cpp
   dynamics/truth_record.cpp
 )
 # tiplab_sundials (CVODE for integrator.method: cvode) is symbol-isolated from Simbody

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tiplab {
@@ -41,6 +42,92 @@ Eigen::Vector2d PlanePoint0(const Eigen::Vector3d& f, const Eigen::Vector3d& m) 
 const char* kBodyNames[kNumBodies] = {"undercarriage", "upper", "boom", "arm",
                                       "bucket", "rocker", "link"};
 
+
+// Edge loading: every loaded point of the grid in the front (rear) row, or on one side's outer
+// line of points (largest |y| of that side): the contact CoP then lies on that edge.
+SupportEdge EdgeLoadOf(const std::vector<ContactPoint>& points, const std::vector<Vec3>& f,
+                       int rows) {
+  double y_min = 0, y_max = 0;
+  for (const ContactPoint& c : points) {
+    y_min = std::min(y_min, c.p_U[1]);
+    y_max = std::max(y_max, c.p_U[1]);
+  }
+  // The grid's y values are computed once per line, so points of one line share their y
+  // exactly; the tolerance only guards against a future grid built with rounding.
+  constexpr double kSameLine = 1e-12;  // [m]
+  bool any = false, front = true, rear = true, left = true, right = true;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!(f[i][2] > 0)) continue;
+    any = true;
+    front = front && points[i].row == rows - 1;
+    rear = rear && points[i].row == 0;
+    left = left && std::abs(points[i].p_U[1] - y_max) < kSameLine;
+    right = right && std::abs(points[i].p_U[1] - y_min) < kSameLine;
+  }
+  if (!any) return SupportEdge::kNone;
+  if (front) return SupportEdge::kFront;
+  if (rear) return SupportEdge::kRear;
+  if (left) return SupportEdge::kLeft;
+  if (right) return SupportEdge::kRight;
+  return SupportEdge::kNone;
+}
+
+struct BodyMass {
+  double m;
+  Eigen::Vector3d c;    // mass centre in W [m]
+  Eigen::Matrix3d i_W;  // central inertia expressed in W [kg m^2]
+};
+
+// Static and dynamic energy stability margins about the four edges of the support rectangle
+// (the hull of the grid, on the track bottom z_U = 0); the least of them is kept.
+void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_wu,
+                          const Eigen::Vector3d& w_u_W, const std::vector<BodyMass>& bodies,
+                          TruthRecord* r) {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  for (const ContactPoint& c : sys.contactPoints()) {
+    x_min = std::min(x_min, c.p_U[0]), x_max = std::max(x_max, c.p_U[0]);
+    y_min = std::min(y_min, c.p_U[1]), y_max = std::max(y_max, c.p_U[1]);
+  }
+  const auto w = [&x_wu](double x, double y) { return ToEigen(x_wu * Vec3(x, y, 0)); };
+  const auto dir = [&x_wu](double x, double y) { return ToEigen(x_wu.R() * Vec3(x, y, 0)); };
+  struct Edge {
+    SupportEdge id;
+    Eigen::Vector3d a, b, out;
+  };
+  const Edge edges[4] = {
+      {SupportEdge::kFront, w(x_max, y_min), w(x_max, y_max), dir(1, 0)},
+      {SupportEdge::kRear, w(x_min, y_min), w(x_min, y_max), dir(-1, 0)},
+      {SupportEdge::kLeft, w(x_min, y_max), w(x_max, y_max), dir(0, 1)},
+      {SupportEdge::kRight, w(x_min, y_min), w(x_max, y_min), dir(0, -1)}};
+  const Eigen::Vector3d g = ToEigen(sys.gravity());
+  const Eigen::Vector3d up = -g.normalized();
+  double mass = 0;
+  Eigen::Vector3d mc = Eigen::Vector3d::Zero();
+  for (const BodyMass& b : bodies) mass += b.m, mc += b.m * b.c;
+  r->com_W = mc / mass;
+  r->esm = INFINITY;
+  for (const Edge& e : edges) {
+    const double h = EnergyStabilityHeight(e.a, e.b, e.out, up, r->com_W);
+    if (h >= r->esm) continue;
+    r->esm = h;
+    r->esm_edge = e.id;
+    // Kinetic energy of rotation about the edge, while the base rotates outward about it.
+    const Eigen::Vector3d axis = TippingAxis(e.a, e.b, e.out, up);
+    const double w_e = w_u_W.dot(axis);
+    double ke = 0;
+    if (w_e > 0) {
+      double i_e = 0;  // moment of inertia of all bodies about the edge line [kg m^2]
+      for (const BodyMass& b : bodies) {
+        Eigen::Vector3d d = b.c - e.a;
+        d -= d.dot(axis) * axis;
+        i_e += axis.dot(b.i_W * axis) + b.m * d.squaredNorm();
+      }
+      ke = 0.5 * i_e * w_e * w_e;
+    }
+    r->esm_dynamic = h - ke / (mass * g.norm());
+  }
+}
+
 }  // namespace
 
 TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
@@ -66,6 +153,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   }
   r.rear_edge_loaded = r.first_loaded_row == 0;
   r.front_edge_loaded = r.last_loaded_row == sys.rowsPerTrack() - 1;
+  r.edge_load = EdgeLoadOf(points, f, sys.rowsPerTrack());
   r.contact_force_W = force;
   r.cop_W = force.z() > 0 ? PlanePoint0(force, moment) : Eigen::Vector2d(NAN, NAN);
 
@@ -94,6 +182,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   const Vec3 g = sys.gravity();
   Eigen::Vector3d dyn_f = Eigen::Vector3d::Zero(), dyn_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d mg = Eigen::Vector3d::Zero(), ma = Eigen::Vector3d::Zero();
+  std::vector<BodyMass> masses;
   for (int i = 0; i < kNumBodies; ++i) {
     const SimTK::MobilizedBody& b = sys.body(static_cast<BodyIndex>(i));
     const SimTK::MassProperties& mp = b.getBodyMassProperties(s);
@@ -114,7 +203,14 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     r.com_p[i] = ToEigen(c);
     r.com_v[i] = ToEigen(v);
     r.com_a[i] = ToEigen(a);
+    const SimTK::Mat33 i_w33 = i_w.toMat33();
+    Eigen::Matrix3d i_e;
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) i_e(row, col) = i_w33(row, col);
+    }
+    masses.push_back(BodyMass{mp.getMass(), ToEigen(c), i_e});
   }
+  FillStabilityMargins(sys, x_wu, ToEigen(u.getBodyAngularVelocity(s)), masses, &r);
   r.zmp_W = PlanePoint0(dyn_f, dyn_m);
   r.newton_residual = (force + mg - ma).norm();
 
@@ -144,7 +240,10 @@ std::string TruthCsvHeader() {
   for (const char* c : {"boom", "arm", "bucket"}) {
     h += fmt::format(",len_{0},rate_{0},stroke_ref_{0},force_{0},p1_{0},p2_{0},spool_{0}", c);
   }
-  h += ",kinetic_energy,potential_energy,constraint_error,newton_residual";
+  // Energies: named passive_ because only a passive run (no drive) balances them; a driven
+  // run adds the cylinders' work and the hydraulic energy, which are not accounted.
+  h += ",passive_kinetic_energy,passive_potential_energy,constraint_error,newton_residual";
+  h += ",edge_load,com_x,com_y,com_z,esm,esm_dynamic,esm_edge";
   return h;
 }
 
@@ -174,6 +273,9 @@ std::string TruthCsvRow(const TruthRecord& r) {
     num(c.length), num(c.rate), num(c.stroke_ref), num(c.force), num(c.p1), num(c.p2), num(c.spool);
   }
   num(r.kinetic_energy), num(r.potential_energy), num(r.constraint_error), num(r.newton_residual);
+  fmt::format_to(std::back_inserter(out), ",{}", static_cast<int>(r.edge_load));
+  num(r.com_W.x()), num(r.com_W.y()), num(r.com_W.z()), num(r.esm), num(r.esm_dynamic);
+  fmt::format_to(std::back_inserter(out), ",{}", static_cast<int>(r.esm_edge));
   return fmt::to_string(out);
 }
 

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "dynamics/excavator_system.h"
+#include "dynamics/tip_events.h"
 
 namespace tiplab {
 
@@ -24,6 +25,9 @@ struct TruthRecord {
   int points_in_contact = 0;
   int first_loaded_row = -1, last_loaded_row = -1;  // rows 0 (rear) .. n-1 (front); -1: none
   bool rear_edge_loaded = false, front_edge_loaded = false;
+  // The whole normal load on one end row (front, rear) or on one track's outer line of points
+  // (left, right): the CoP is on that edge of the support rectangle. kNone otherwise.
+  SupportEdge edge_load = SupportEdge::kNone;
   Eigen::Vector3d u_origin_W = Eigen::Vector3d::Zero();  // [m]
   // U's attitude in W as R_WU = Rz(yaw) Ry(pitch) Rx(roll) (the IMU convention of
   // estimation/sensor_sample.h) [rad]; positive pitch lowers the front.
@@ -39,6 +43,14 @@ struct TruthRecord {
   double kinetic_energy = 0, potential_energy = 0;  // gravity + ground elastic [J]
   double constraint_error = 0;                      // max |loop-closure error| [m]
   double newton_residual = 0;  // |sum f_contact + M g - sum m a_com| [N]
+  Eigen::Vector3d com_W = Eigen::Vector3d::Zero();  // mass centre of the whole machine [m]
+  // Energy stability margin (tip_events.h) about the edge of the support rectangle where it is
+  // least, as a height [m]; negative past the point of no return. esm_dynamic: the same less
+  // the kinetic energy of rotation about that edge, while rotating outward, over M |g|: the
+  // machine rotating rigidly with U's angular velocity about the edge (an approximation: the
+  // links' own motion about the edge is not counted).
+  double esm = 0, esm_dynamic = 0;
+  SupportEdge esm_edge = SupportEdge::kNone;
 };
 
 // Measures a state realized to Stage::Acceleration.
