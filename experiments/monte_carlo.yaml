@@ -33,7 +33,8 @@ estimators:
     name: kalman_zmp
     params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6, use_imu: true, base_rocking: true}}
 metrics:
-  event_margin: 0.05          # tip-over onset: the true CoP within 5 % of the half-length of an edge
+  event: no_return            # the mass centre past the vertical plane through the tipping edge
+  startup_time: 0.2           # warning episodes begun earlier are start-up warnings, reported apart
   warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm
 seeds: {base: 1, count: 1000}
 outputs: {time_series: false, truth_series: false, paper_claims: false}

@@ -6,7 +6,8 @@ kind: experiment
 name: paper_reproduction
 description: >
   SCZMP paper, Tables 3 and 4, on models/paper_scale.yaml; joint-acceleration noise of
-  2 rad/s^2 (1 sigma) on each joint, 10 seeds; sensors at 100 Hz.
+  2 rad/s^2 (1 sigma) on each joint, 3 seeds; sensors at 100 Hz; every claim judged over a
+  condition matrix of grounds, input frequencies and contact refinements.
 model: ../models/paper_scale.yaml
 scenarios:
   - file: scenarios/paper_table3_stable.yaml
@@ -35,7 +36,32 @@ estimators:
     name: kalman_zmp
     params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6, use_imu: true, base_rocking: true}}
 metrics:
-  event_margin: 0.05          # tip-over onset: the true CoP within 5 % of the half-length of an edge
+  event: no_return            # the mass centre past the vertical plane through the tipping edge
+  startup_time: 0.2           # warning episodes begun earlier are start-up warnings, reported apart
   warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm
-seeds: {base: 20261213, count: 10}
+seeds: {base: 20261213, count: 3}     # few seeds: the matrix, not the noise, is what varies
+# The parameters the paper leaves open, as a condition matrix (docs/experiments.md, "Condition
+# matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions.
+conditions:
+  axes:
+    - name: ground             # today's Winkler ground p = k d (models/paper_scale.yaml ground:)
+      values:
+        - {label: rigid-like, set: {model.ground.stiffness: 1.0e10}}      # a concrete floor
+        - {label: stiff mat, set: {model.ground.stiffness: 1.5e8}}        # the mat, 1.5 x stiffer
+        - {label: mat, set: {model.ground.stiffness: 1.0e8}}              # the model's default
+        - {label: firm soil, set: {model.ground.stiffness: 3.0e7}}
+        - {label: soft soil, set: {model.ground.stiffness: 1.0e7}}
+    - name: frequency          # of the sinusoidal cylinder velocities (not in the paper)
+      values:
+        - label: 0.7 Hz        # the strokes A / (pi f) fit only from near the retracted ends
+          set: {scenario.commands.boom.frequency: 0.7, scenario.commands.arm.frequency: 0.7,
+                scenario.commands.bucket.frequency: 0.7,
+                scenario.posture.strokes: [0.002, 0.005, 0.020]}
+        - label: 1 Hz
+          set: {scenario.commands.boom.frequency: 1.0, scenario.commands.arm.frequency: 1.0,
+                scenario.commands.bucket.frequency: 1.0}
+    - name: contact            # contact refinement: grid points along each track
+      values:
+        - {label: default, set: {model.undercarriage.contact_points_along: 20}}
+        - {label: finer, set: {model.undercarriage.contact_points_along: 40}}
 outputs: {time_series: true, truth_series: true, paper_claims: true}

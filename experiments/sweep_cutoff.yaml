@@ -22,7 +22,7 @@ estimators:
     params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
   - name: kalman_zmp
     params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6}}   # the sensors' noise levels
-metrics: {event_margin: 0.05, warning_horizon: 1.0}
+metrics: {event: no_return, warning_horizon: 1.0, startup_time: 0.2}
 seeds: {base: 101, count: 10}
 outputs: {time_series: false, truth_series: false, paper_claims: false}
 sweep:

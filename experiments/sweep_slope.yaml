@@ -25,7 +25,7 @@ estimators:
   - label: kalman_zmp_imu      # the same, with gravity tilted by the IMU's pitch and roll
     name: kalman_zmp
     params: {kalman: {joint_accel_sigma: 2.0, length_sigma: 1.0e-6, use_imu: true}}
-metrics: {event_margin: 0.05, warning_horizon: 1.0}
+metrics: {event: no_return, warning_horizon: 1.0, startup_time: 0.2}
 seeds: {base: 101, count: 5}
 outputs: {time_series: false, truth_series: false, paper_claims: false}
 sweep:

@@ -32,7 +32,8 @@ tiplab_add_test(dynamics_tests full
   dynamics/simulation_behaviour_test.cpp)
 tiplab_add_test(dynamics_unit_tests quick
   dynamics/hydraulic_cylinder_test.cpp
-  dynamics/stroke_command_test.cpp)
+  dynamics/stroke_command_test.cpp
+  dynamics/tip_events_test.cpp)
 tiplab_add_test(estimation_filter_tests quick
   estimation/noise_test.cpp
   estimation/filters_test.cpp
@@ -49,6 +50,8 @@ tiplab_add_test(estimation_tests quick
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp
   estimation/sample_stream.cpp)
+tiplab_add_test(experiment_unit_tests quick
+  experiments/metrics_test.cpp)
 # The runner tests drive the built tiplab program.
 tiplab_add_test(experiment_runner_tests full
   experiments/runner_test.cpp)

@@ -33,6 +33,15 @@ YamlMap MapOf(const YAML::Node& node, const std::string& name, const std::string
 
 }  // namespace
 
+MetricsConfig ReadMetricsConfig(const YamlMap& mm) {
+  MetricsConfig m;
+  m.event = TipEventFromName(mm.getChoice("event", TipEventNames()));
+  m.warning_horizon = mm.getPositive("warning_horizon");
+  m.startup_time = mm.getNonNegative("startup_time");
+  mm.finish();
+  return m;
+}
+
 std::uint64_t CaseSeed(const ExperimentSpec& e, const CaseId& id) {
   return DeriveSeed(e.seed_base, static_cast<std::uint64_t>(id.seed));
 }
@@ -62,10 +71,7 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
     throw InputError(SourceLocation{e.file, 0, 0}, "sensors.sample_rate", ex.what());
   }
   const YAML::Node met = Apply(e.metrics, p, "metrics", tag);
-  const YamlMap mm = MapOf(met, e.file, "metrics");
-  c.metrics.event_margin = mm.getInRange("event_margin", 0.0, 1.0);
-  c.metrics.warning_horizon = mm.getPositive("warning_horizon");
-  mm.finish();
+  c.metrics = ReadMetricsConfig(MapOf(met, e.file, "metrics"));
   for (const EstimatorSpec& es : e.estimators) {
     const YAML::Node params = Apply(es.params, p, "estimators." + es.label, tag);
     const auto& names = EstimatorNames();

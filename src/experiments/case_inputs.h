@@ -7,16 +7,20 @@
 #include <vector>
 
 #include "dynamics/scenario.h"
+#include "dynamics/tip_events.h"
 #include "estimation/estimator_params.h"
 #include "sensors/sensor_model.h"
+#include "common/yaml_reader.h"
 #include "experiments/experiment.h"
 #include "model/excavator_model.h"
 
 namespace tiplab {
 
+// The `metrics:` section of an experiment file (docs/experiments.md, "Metrics").
 struct MetricsConfig {
-  double event_margin = 0.05;    // true tip-over onset: the true CoP's normalised margin below
-  double warning_horizon = 1.0;  // a warning with no event within this is a false alarm [s]
+  TipEvent event = TipEvent::kEdgeLoading;  // the truth's event the warnings are scored against
+  double warning_horizon = 1.0;  // an episode ended longer than this before the event is false [s]
+  double startup_time = 0.2;     // episodes begun before this are start-up warnings [s]
 };
 
 struct ResolvedEstimator {
@@ -35,6 +39,9 @@ struct CaseInputs {
   std::uint64_t seed = 0;      // noise seed of this case
   std::string physical_key;    // equal keys: the same ground truth (model + scenario texts)
 };
+
+// Reads (and checks) a `metrics:` map.
+MetricsConfig ReadMetricsConfig(const YamlMap& m);
 
 CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id);
 // The noise seed of a case: DeriveSeed(seed_base, seed index); the same for every sweep point

@@ -4,11 +4,24 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace tiplab {
 using Json = nlohmann::ordered_json;
 
 namespace {
+
+enum class Verdict { kSupported, kMeansOnly, kNotSupported, kNotTestable };
+
+const char* VerdictText(Verdict v) {
+  switch (v) {
+    case Verdict::kSupported: return "**supported**";
+    case Verdict::kMeansOnly: return "supported on the means, within the confidence intervals";
+    case Verdict::kNotSupported: return "**not supported**";
+    case Verdict::kNotTestable: break;
+  }
+  return "not testable here";
+}
 
 std::string Sec(const Stat& s) {
   return s.n == 0 || !std::isfinite(s.mean) ? std::string("none") : fmt::format("{:.3f} s", s.mean);
@@ -26,116 +39,240 @@ std::string Mm(const Stat& s) {
 }
 
 // "a < b" holds beyond the confidence intervals, holds on the means only, or fails.
-std::string Compare(const Stat& a, const Stat& b) {
-  if (a.n == 0 || b.n == 0) return "not testable here";
+Verdict Less(const Stat& a, const Stat& b) {
+  if (a.n == 0 || b.n == 0 || !std::isfinite(a.mean) || !std::isfinite(b.mean)) {
+    return Verdict::kNotTestable;
+  }
   const double ca = std::isfinite(a.ci) ? a.ci : 0.0, cb = std::isfinite(b.ci) ? b.ci : 0.0;
-  if (a.mean + ca < b.mean - cb) return "**supported**";
-  if (a.mean < b.mean) return "supported on the means, within the confidence intervals";
-  return "**not supported**";
+  if (a.mean + ca < b.mean - cb) return Verdict::kSupported;
+  if (a.mean < b.mean) return Verdict::kMeansOnly;
+  return Verdict::kNotSupported;
 }
 
-struct Tip {
-  int cases = 0, tipped = 0;
-  double first = -1;
+Verdict Holds(bool b) { return b ? Verdict::kSupported : Verdict::kNotSupported; }
+
+struct ClaimResult {
+  std::string claim;
+  Verdict verdict;
+  std::string numbers;
 };
-Tip TipOf(const std::vector<Json>& cases, int scenario) {
-  Tip t;
-  for (const Json& c : cases) {
-    if (c["scenario_index"].get<int>() != scenario || c["point_index"].get<int>() != 0) continue;
-    if (c["seed_index"].get<int>() != 0) continue;  // the truth is the same for every seed
-    ++t.cases;
-    const double tt = c["tipover_time"].get<double>();
-    if (tt >= 0) {
-      ++t.tipped;
-      t.first = tt;
+
+std::string Warned(const SummaryRow& r) {
+  return fmt::format("lead {} ({} missed of {}, {} false alarms, {} start-up warnings)",
+                     Sec(r.lead_time), r.missed, r.events, r.false_alarms, r.startup_warnings);
+}
+
+// The estimator claims of one scenario at one point (a condition's base sweep point).
+std::vector<ClaimResult> EstimatorClaims(const SummaryTable& table, int s, int point) {
+  std::vector<ClaimResult> out;
+  const SummaryRow* cog = table.find(s, point, "cog");
+  const SummaryRow* zmp = table.find(s, point, "zmp");
+  const SummaryRow* sc = table.find(s, point, "sczmp");
+  if (!zmp || !sc) return out;
+  out.push_back({"\"ZMP value have much noise more than SCZMP value\" (Fig. 11)",
+                 Less(sc->jitter_x, zmp->jitter_x),
+                 fmt::format("jitter of the error: SCZMP {}, ZMP {}", Mm(sc->jitter_x),
+                             Mm(zmp->jitter_x))});
+  out.push_back({"\"SCZMP ... a more accurate output, compare with general ZMP\"",
+                 Less(sc->rmse_x, zmp->rmse_x),
+                 fmt::format("RMSE x: SCZMP {}, ZMP {}", Mm(sc->rmse_x), Mm(zmp->rmse_x))});
+  if (cog) {
+    out.push_back({"ZMP is more accurate than the static CoG under sudden motion",
+                   Less(zmp->rmse_x, cog->rmse_x),
+                   fmt::format("RMSE x: ZMP {}, CoG {}", Mm(zmp->rmse_x), Mm(cog->rmse_x))});
+    out.push_back({"SCZMP is more accurate than the CoG it compensates",
+                   Less(sc->rmse_x, cog->rmse_x),
+                   fmt::format("RMSE x: SCZMP {}, CoG {}", Mm(sc->rmse_x), Mm(cog->rmse_x))});
+  }
+  out.push_back({"(ours) SCZMP's low-pass filter delays it",
+                 Holds(sc->lag_x.mean > zmp->lag_x.mean),
+                 fmt::format("lag x: SCZMP {:.0f} ms, ZMP {:.0f} ms", 1e3 * sc->lag_x.mean,
+                             1e3 * zmp->lag_x.mean)});
+  const std::string later = "(ours) SCZMP warns later than ZMP before the event";
+  if (sc->events > 0) {
+    out.push_back({later, Holds(LeadOrNever(sc->lead_time) < LeadOrNever(zmp->lead_time)),
+                   fmt::format("SCZMP {}; ZMP {}", Warned(*sc), Warned(*zmp))});
+  } else {
+    out.push_back({later, Verdict::kNotTestable, "no event in the ground truth"});
+  }
+  for (const SummaryRow& kf : table.rows) {
+    if (kf.scenario_index != s || kf.point_index != point || kf.estimator.rfind("kalman", 0) != 0) {
+      continue;
+    }
+    out.push_back({fmt::format("(ours) `{}` beats SCZMP in accuracy", kf.estimator),
+                   Less(kf.rmse_x, sc->rmse_x),
+                   fmt::format("RMSE x: {} {}, SCZMP {}", kf.estimator, Mm(kf.rmse_x),
+                               Mm(sc->rmse_x))});
+    const std::string earlier = fmt::format("(ours) `{}` warns earlier than SCZMP", kf.estimator);
+    if (kf.events > 0) {
+      out.push_back({earlier, Holds(LeadOrNever(kf.lead_time) > LeadOrNever(sc->lead_time)),
+                     fmt::format("{} {}; SCZMP {}", kf.estimator, Warned(kf), Warned(*sc))});
+    } else {
+      out.push_back({earlier, Verdict::kNotTestable, "no event in the ground truth"});
     }
   }
-  return t;
+  return out;
+}
+
+// The ground truth of one (scenario, condition): the same for every seed.
+struct Truth {
+  bool present = false, ok = false;
+  double tipover = -1, no_return = -1, edge_loading = -1;
+};
+
+struct ConditionInfo {
+  std::string label;
+  std::vector<std::pair<std::string, std::string>> axes;
+  int base_point = -1;  // point index of the condition's first sweep point
+  Truth truth[2];
+};
+
+std::string TruthText(const Truth& t) {
+  if (!t.present) return "-";
+  if (!t.ok) return "simulation failed";
+  std::string s = t.tipover >= 0 ? fmt::format("tips over at {:.3f} s", t.tipover)
+                                 : std::string("no tip-over");
+  if (t.no_return >= 0) s += fmt::format("; no return at {:.3f} s", t.no_return);
+  if (t.edge_loading >= 0) s += fmt::format("; edge loading at {:.3f} s", t.edge_loading);
+  return s;
 }
 
 }  // namespace
 
 std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& cases) {
+  // The conditions present, in index order, with their base points and ground truths.
+  std::map<int, ConditionInfo> conds;
+  for (const Json& c : cases) {
+    ConditionInfo& ci = conds[c["condition_index"].get<int>()];
+    ci.label = c["condition"].get<std::string>();
+    if (ci.axes.empty()) {
+      for (const auto& [axis, value] : c["condition_axes"].items()) {
+        ci.axes.emplace_back(axis, value.get<std::string>());
+      }
+    }
+    if (c["sweep_index"].get<int>() != 0) continue;
+    ci.base_point = c["point_index"].get<int>();
+    const int s = c["scenario_index"].get<int>();
+    if (s < 0 || s > 1 || c["seed_index"].get<int>() != 0) continue;
+    Truth& t = ci.truth[s];
+    t.present = true;
+    t.ok = c["simulation_ok"].get<bool>();
+    t.tipover = c["tipover_time"].get<double>();
+    t.no_return = c["events"]["no_return"].get<double>();
+    t.edge_loading = c["events"]["edge_loading"].get<double>();
+  }
+  const std::string event = cases.empty() ? std::string("?") : cases.front()["metrics_event"].get<std::string>();
   std::string md =
       "# The SCZMP paper's claims against the ground truth\n\n"
       "Generated by `tiplab report` from this folder's cases. Paper: Yu et al., \"Static "
       "compensation ZMP algorithm preventing tips-over of a tele-operation excavator\". Every "
       "number is an estimator's error against the centre of pressure of the simulated track "
-      "contact forces (mean ± 95 % CI over the noise seeds), base sweep point.\n\n";
+      "contact forces while that CoP is interior (mean ± 95 % CI over the noise seeds), at the "
+      "base sweep point of each condition. Warnings are scored against the event `" +
+      event +
+      "` of the ground truth (docs/experiments.md, \"Metrics\"): lead = event time minus the "
+      "onset of the warning episode active at the event or ended within the horizon before "
+      "it; false alarms and start-up warnings counted per episode.\n\n";
+  const std::size_t n = conds.size();
+  md += fmt::format("Each claim is judged in each of the {} conditions of the experiment's "
+                    "condition matrix (the unstated parameters the paper leaves open; "
+                    "docs/experiments.md, \"Condition matrix\"):\n\n",
+                    n);
+  for (const auto& [i, ci] : conds) md += fmt::format("- C{}: {}\n", i, ci.label);
+  md += "\n";
+
   const char* tables[2] = {"Table 3 (stable inputs)", "Table 4 (unstable inputs)"};
+  // Per scenario: verdicts per claim over the conditions, then the numbers per condition.
+  std::string details;
   for (int s = 0; s < 2; ++s) {
-    const SummaryRow* cog = table.find(s, 0, "cog");
-    const SummaryRow* zmp = table.find(s, 0, "zmp");
-    const SummaryRow* sc = table.find(s, 0, "sczmp");
-    if (!zmp || !sc) continue;
-    md += fmt::format("## {}: {}\n\n", tables[s], zmp->scenario);
-    md += "| claim | verdict | numbers |\n|---|---|---|\n";
-    md += fmt::format("| \"ZMP value have much noise more than SCZMP value\" (Fig. 11) | {} | "
-                      "jitter of the error: SCZMP {}, ZMP {} |\n",
-                      Compare(sc->jitter_x, zmp->jitter_x), Mm(sc->jitter_x), Mm(zmp->jitter_x));
-    md += fmt::format("| \"SCZMP ... a more accurate output, compare with general ZMP\" | {} | "
-                      "RMSE x: SCZMP {}, ZMP {} |\n",
-                      Compare(sc->rmse_x, zmp->rmse_x), Mm(sc->rmse_x), Mm(zmp->rmse_x));
-    if (cog) {
-      md += fmt::format("| ZMP is more accurate than the static CoG under sudden motion | {} | "
-                        "RMSE x: ZMP {}, CoG {} |\n",
-                        Compare(zmp->rmse_x, cog->rmse_x), Mm(zmp->rmse_x), Mm(cog->rmse_x));
-      md += fmt::format("| SCZMP is more accurate than the CoG it compensates | {} | RMSE x: "
-                        "SCZMP {}, CoG {} |\n",
-                        Compare(sc->rmse_x, cog->rmse_x), Mm(sc->rmse_x), Mm(cog->rmse_x));
-    }
-    md += fmt::format("| (ours) SCZMP's low-pass filter delays it | {} | lag x: SCZMP {:.0f} ms, "
-                      "ZMP {:.0f} ms |\n",
-                      sc->lag_x.mean > zmp->lag_x.mean ? "**supported**" : "**not supported**",
-                      1e3 * sc->lag_x.mean, 1e3 * zmp->lag_x.mean);
-    if (sc->events > 0) {
-      md += fmt::format("| (ours) SCZMP warns later than ZMP before the tip-over | {} | lead: "
-                        "SCZMP {} ({} missed of {}, {} false alarms), ZMP {} ({} missed, {} false alarms) |\n",
-                        LeadOrNever(sc->lead_time) < LeadOrNever(zmp->lead_time) ? "**supported**"
-                                                                 : "**not supported**",
-                        Sec(sc->lead_time), sc->missed, sc->events, sc->false_alarms,
-                        Sec(zmp->lead_time), zmp->missed, zmp->false_alarms);
-    }
-    for (const SummaryRow& r : table.rows) {
-      if (r.scenario_index != s || r.point_index != 0 || r.estimator.rfind("kalman", 0) != 0) {
-        continue;
+    std::vector<std::string> order;
+    std::map<std::string, std::map<Verdict, std::vector<int>>> tally;
+    std::string scenario;
+    for (const auto& [i, ci] : conds) {
+      const std::vector<ClaimResult> rs = EstimatorClaims(table, s, ci.base_point);
+      if (rs.empty()) continue;
+      if (scenario.empty()) scenario = table.find(s, ci.base_point, "zmp")->scenario;
+      details += fmt::format("### {}, C{}: {}\n\n| claim | verdict | numbers |\n|---|---|---|\n",
+                             tables[s], i, ci.label);
+      for (const ClaimResult& r : rs) {
+        if (!tally.count(r.claim)) order.push_back(r.claim);
+        tally[r.claim][r.verdict].push_back(i);
+        details += fmt::format("| {} | {} | {} |\n", r.claim, VerdictText(r.verdict), r.numbers);
       }
-      const SummaryRow* kf = &r;
-      md += fmt::format("| (ours) `{}` beats SCZMP in accuracy | {} | RMSE x: {} {}, SCZMP {} |\n",
-                        kf->estimator, Compare(kf->rmse_x, sc->rmse_x), kf->estimator,
-                        Mm(kf->rmse_x), Mm(sc->rmse_x));
-      if (kf->events > 0) {
-        md += fmt::format("| (ours) `{}` warns earlier than SCZMP | {} | lead: {} {} ({} false "
-                          "alarms), SCZMP {} ({} false alarms) |\n",
-                          kf->estimator,
-                          LeadOrNever(kf->lead_time) > LeadOrNever(sc->lead_time) ? "**supported**"
-                                                                                   : "**not supported**",
-                          kf->estimator, Sec(kf->lead_time), kf->false_alarms, Sec(sc->lead_time),
-                          sc->false_alarms);
-      }
+      details += "\n";
+    }
+    if (order.empty()) continue;
+    md += fmt::format("## {}: {}\n\n", tables[s], scenario);
+    md += "| claim | verdict over the conditions | supported (beyond the CIs) in | on the means "
+          "only in | not supported in | not testable in |\n|---|---|---|---|---|---|\n";
+    for (const std::string& claim : order) {
+      auto& t = tally[claim];
+      const auto list = [&t](Verdict v) {
+        if (!t.count(v)) return std::string("-");
+        std::string out;
+        for (int i : t.at(v)) out += (out.empty() ? "C" : ", C") + std::to_string(i);
+        return out;
+      };
+      const std::size_t k = t.count(Verdict::kSupported) ? t[Verdict::kSupported].size() : 0;
+      const std::size_t testable = n - (t.count(Verdict::kNotTestable) ? t[Verdict::kNotTestable].size() : 0);
+      md += fmt::format("| {} | supported in {} of {} conditions{} | {} | {} | {} | {} |\n", claim, k,
+                        testable, testable < n ? fmt::format(" ({} not testable)", n - testable) : "",
+                        list(Verdict::kSupported), list(Verdict::kMeansOnly),
+                        list(Verdict::kNotSupported), list(Verdict::kNotTestable));
     }
     md += "\n";
   }
-  const Tip t3 = TipOf(cases, 0), t4 = TipOf(cases, 1);
-  md += "## Stability of the two input sets\n\n| claim | verdict | numbers |\n|---|---|---|\n";
-  if (t3.cases > 0) {
-    md += fmt::format("| Table 3 inputs keep the machine stable (Fig. 13a) | {} | {} |\n",
-                      t3.tipped == 0 ? "**supported**" : "**not supported**",
-                      t3.tipped == 0 ? std::string("no tip-over in the ground truth")
-                                     : fmt::format("the ground truth tips over at t = {:.3f} s", t3.first));
+
+  // The paper's own outcome: Table 3 stable, Table 4 tips over.
+  md += "## Stability of the two input sets\n\nThe paper's outcome (Fig. 12, 13): Table 3 keeps "
+        "the machine stable, Table 4 tips it. \"Tips over\" is the run's tip-over stop (tilt past "
+        "stop_tilt_deg); the point of no return (mass centre past the vertical plane through the "
+        "tipping edge) and the first edge loading are given beside it.\n\n";
+  md += "| condition | Table 3 | Table 4 | paper's outcome |\n|---|---|---|---|\n";
+  int holds = 0, judged = 0;
+  std::map<std::string, std::vector<std::string>> window;  // other axes -> grounds where it holds
+  std::vector<std::string> window_order;
+  for (const auto& [i, ci] : conds) {
+    const Truth& a = ci.truth[0];
+    const Truth& b = ci.truth[1];
+    std::string verdict = "not testable here";
+    bool ok = false;
+    if (a.present && b.present && a.ok && b.ok) {
+      ++judged;
+      ok = a.tipover < 0 && b.tipover >= 0;
+      holds += ok;
+      verdict = ok ? "**holds**" : "**does not hold**";
+    }
+    md += fmt::format("| C{}: {} | {} | {} | {} |\n", i, ci.label, TruthText(a), TruthText(b),
+                      verdict);
+    std::string others, ground;
+    for (const auto& [axis, value] : ci.axes) {
+      if (axis == "ground") {
+        ground = value;
+      } else {
+        others += (others.empty() ? "" : ", ") + axis + "=" + value;
+      }
+    }
+    if (others.empty()) others = "all";
+    if (!window.count(others)) window_order.push_back(others);
+    auto& w = window[others];
+    if (ok) w.push_back(ground.empty() ? ci.label : ground);
   }
-  if (t4.cases > 0) {
-    md += fmt::format("| Table 4 inputs tip the machine (Fig. 12, 13b) | {} | {} |\n",
-                      t4.tipped > 0 ? "**supported**" : "**not supported**",
-                      t4.tipped > 0 ? fmt::format("the ground truth tips over at t = {:.3f} s", t4.first)
-                                    : std::string("no tip-over in the ground truth"));
+  md += fmt::format("\nThe paper's outcome holds in {} of {} conditions.", holds, judged);
+  if (!window_order.empty()) {
+    md += " Grounds where it holds, per setting of the other axes:\n\n";
+    for (const std::string& o : window_order) {
+      std::string g;
+      for (const std::string& x : window[o]) g += (g.empty() ? "" : ", ") + x;
+      md += fmt::format("- {}: {}\n", o, g.empty() ? std::string("none") : g);
+    }
   }
-  md += "\nLead times count from the first warning; a noisy estimator that warns early and "
-        "often (false alarms: warnings with no event within the horizon) gets a long lead. Read "
-        "the lead with the false alarms beside it.\n";
-  md += "\nThe paper states neither the input frequency nor the noise level, the filter or the "
-        "error scope; the values used are in this folder's experiment.resolved.txt, and "
-        "docs/ground-truth.md explains why both input sets tip the scale machine.\n";
+  md += "\n## Numbers per condition\n\n" + details;
+  md += "Read a lead time with the false alarms beside it: an estimator that warns often gets "
+        "long leads. The paper states neither the input frequency nor the ground, the noise "
+        "level, the filter or the error scope; the values used are in this folder's "
+        "experiment.resolved.txt, and docs/ground-truth.md discusses the two input sets on this "
+        "model.\n";
   return md;
 }
 

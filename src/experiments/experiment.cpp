@@ -41,6 +41,68 @@ void CheckSweepPath(const YamlValue& where, const std::string& path) {
   }
 }
 
+
+// The condition matrix: the product of named axes, each value a labelled set of overrides.
+struct ConditionSet {
+  Condition condition;
+  std::vector<std::pair<std::string, YAML::Node>> settings;
+};
+std::vector<ConditionSet> ReadConditions(const YamlMap& cm, std::size_t cases_per_condition) {
+  const std::size_t max_cases =
+      cm.has("max_cases") ? static_cast<std::size_t>(cm.getIntInRange("max_cases", 1, 100000000))
+                          : kDefaultMaxCases;
+  std::vector<ConditionSet> out(1);
+  const YamlSeq axes = cm.getSeq("axes");
+  if (axes.size() == 0) axes.fail("a condition matrix needs at least one axis");
+  std::set<std::string> names;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const YamlMap ax = axes.at(a).asMap();
+    const std::string name = ax.getString("name");
+    if (!names.insert(name).second) ax.fail("condition axis '" + name + "' given twice");
+    const YamlSeq values = ax.getSeq("values");
+    if (values.size() == 0) values.fail("a condition axis needs at least one value");
+    ax.finish();
+    if (out.size() * values.size() * cases_per_condition > max_cases) {
+      cm.fail("the condition matrix has more than max_cases = " + std::to_string(max_cases) +
+              " cases (" + std::to_string(out.size() * values.size()) + " conditions x " +
+              std::to_string(cases_per_condition) + " cases each); raise max_cases if that is meant");
+    }
+    // The axis' values, each read once.
+    std::vector<ConditionSet> axis;
+    std::set<std::string> labels;
+    for (std::size_t v = 0; v < values.size(); ++v) {
+      const YamlMap vm = values.at(v).asMap();
+      ConditionSet one;
+      one.condition.label = vm.getString("label");
+      if (!labels.insert(one.condition.label).second) {
+        vm.fail("condition value '" + one.condition.label + "' used twice on axis '" + name + "'");
+      }
+      const YamlMap set = vm.getMap("set");
+      for (const std::string& k : set.keys()) {
+        CheckSweepPath(set.get(k), k);
+        one.settings.emplace_back(k, YAML::Clone(set.get(k).node()));
+      }
+      set.finish();
+      vm.finish();
+      axis.push_back(one);
+    }
+    std::vector<ConditionSet> next;
+    for (const ConditionSet& base : out) {
+      for (const ConditionSet& one : axis) {
+        ConditionSet n = base;
+        n.settings.insert(n.settings.end(), one.settings.begin(), one.settings.end());
+        n.condition.values.emplace_back(name, one.condition.label);
+        n.condition.label +=
+            (n.condition.label.empty() ? "" : ", ") + name + "=" + one.condition.label;
+        next.push_back(n);
+      }
+    }
+    out = std::move(next);
+  }
+  cm.finish();
+  return out;
+}
+
 }  // namespace
 
 CaseId CaseOf(const ExperimentSpec& e, std::size_t index) {
@@ -90,7 +152,12 @@ ExperimentSpec LoadExperiment(const std::string& path) {
     }
   }
   e.sensors = YAML::Clone(top.getMap("sensors").value().node());
-  e.metrics = YAML::Clone(top.getMap("metrics").value().node());
+  {
+    // Checked here, where the file's line numbers are known (the resolved cases' copies have none).
+    const YamlMap metrics = top.getMap("metrics");
+    ReadMetricsConfig(metrics);
+    e.metrics = YAML::Clone(metrics.value().node());
+  }
 
   const YamlSeq ests = top.getSeq("estimators");
   if (ests.size() == 0) ests.fail("needs at least one estimator");
@@ -178,6 +245,32 @@ ExperimentSpec LoadExperiment(const std::string& path) {
   } else if (scenarios.size() * e.seed_count > kDefaultMaxCases) {
     seeds.fail("more than " + std::to_string(kDefaultMaxCases) + " cases");
   }
+  for (std::size_t p = 0; p < e.points.size(); ++p) e.points[p].sweep_index = static_cast<int>(p);
+  e.sweep_points = e.points.size();
+  e.conditions.push_back(Condition{"default", {}});
+  std::string condition_text;  // the conditions' overrides, for the identity of the results
+  if (const auto cs = top.find("conditions")) {
+    const std::vector<ConditionSet> sets =
+        ReadConditions(cs->asMap(), e.points.size() * scenarios.size() * e.seed_count);
+    std::vector<SweepPoint> points;
+    e.conditions.clear();
+    for (std::size_t c = 0; c < sets.size(); ++c) {
+      e.conditions.push_back(sets[c].condition);
+      condition_text += "\ncondition=" + sets[c].condition.label + ":";
+      for (const auto& [key, value] : sets[c].settings) {
+        condition_text += " " + key + "=" + LabelText(value);
+      }
+      for (const SweepPoint& sp : e.points) {
+        SweepPoint n = sp;
+        n.condition = static_cast<int>(c);
+        n.settings = sets[c].settings;
+        n.settings.insert(n.settings.end(), sp.settings.begin(), sp.settings.end());
+        n.label = sets[c].condition.label + (sp.label == "base" ? "" : " | " + sp.label);
+        points.push_back(n);
+      }
+    }
+    e.points = std::move(points);
+  }
   top.finish();
 
   // Identity of the results: everything that can change a number.
@@ -190,6 +283,7 @@ ExperimentSpec LoadExperiment(const std::string& path) {
     id << "\nestimator=" << es.label << ":" << es.name << ":" << CanonicalYaml(es.params);
   }
   id << "\nseeds=" << e.seed_base << "x" << e.seed_count;
+  id << condition_text;
   for (const auto& p : e.points) id << "\npoint=" << p.label;
   e.canonical = id.str();
 

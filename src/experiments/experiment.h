@@ -20,10 +20,20 @@ struct EstimatorSpec {
   YAML::Node params;  // its parameter map (may be empty)
 };
 
-// One point of the sweep: the values it sets, by dotted path.
+// One point of the sweep: the values it sets, by dotted path. With a condition matrix
+// (`conditions:`), the points are every condition crossed with every sweep point, condition
+// major: the condition's overrides first, then the sweep point's.
 struct SweepPoint {
   std::vector<std::pair<std::string, YAML::Node>> settings;
-  std::string label;  // "path=value, ..." or "base"
+  std::string label;  // "path=value, ..." or "base"; with conditions, "<condition> | <point>"
+  int condition = 0;    // index into ExperimentSpec::conditions
+  int sweep_index = 0;  // index of the sweep point within its condition (0: the sweep's first)
+};
+
+// One condition of the condition matrix: a labelled set of overrides, one value per axis.
+struct Condition {
+  std::string label;  // "axis=value, ..." or "default" without a matrix
+  std::vector<std::pair<std::string, std::string>> values;  // (axis name, value label)
 };
 
 struct ExperimentSpec {
@@ -38,6 +48,8 @@ struct ExperimentSpec {
   std::uint64_t seed_base = 0;
   int seed_count = 1;
   std::vector<SweepPoint> points;  // at least one ("base")
+  std::vector<Condition> conditions;  // at least one ("default")
+  std::size_t sweep_points = 1;       // sweep points per condition
   bool time_series = true;         // write per-case estimate time series
   bool truth_series = true;        // write each ground truth's CSV
   bool paper_claims = false;       // write claims.md (paper reproduction)

@@ -55,57 +55,84 @@ AxisMetrics Axis(const std::vector<double>& est, const std::vector<double>& tru,
 
 }  // namespace
 
+WarningScore ScoreWarnings(const std::vector<double>& t, const std::vector<bool>& warning,
+                           double event_time, double horizon, double startup_time) {
+  WarningScore w;
+  const bool event = event_time >= 0;
+  w.missed = event;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (!warning[k] || (k > 0 && warning[k - 1])) continue;
+    // An episode: samples k .. last.
+    std::size_t last = k;
+    while (last + 1 < t.size() && warning[last + 1]) ++last;
+    const double onset = t[k], end = t[last];
+    ++w.episodes;
+    if (onset < startup_time) {
+      ++w.startup_warnings;
+      continue;
+    }
+    if (w.first_warning < 0) w.first_warning = onset;
+    if (event && onset > event_time) continue;  // during or after the event: neither
+    if (event && end >= event_time - horizon) {
+      // Active at the event or ended within the horizon before it: the latest such counts.
+      w.warning_onset = onset;
+      w.missed = false;
+    } else {
+      ++w.false_alarms;
+    }
+  }
+  w.lead_time = w.missed || !event ? 0.0 : event_time - w.warning_onset;
+  return w;
+}
+
 EstimatorMetrics EvaluateEstimator(const std::string& label, const std::vector<TruthRecord>& truth,
                                    std::size_t stride, const std::vector<Estimate>& estimates,
-                                   const ExcavatorModel& truth_model, const MetricsConfig& config) {
+                                   const ExcavatorModel& truth_model, const MetricsConfig& config,
+                                   double event_time) {
   EstimatorMetrics m;
   m.label = label;
+  m.event = event_time >= 0;
+  m.event_time = event_time;
   const SupportRectangle rect = SupportOf(truth_model);
-  std::vector<double> ex, ey, tx, ty;
+  std::vector<double> ex, ey, tx, ty, times;
+  std::vector<bool> warnings;
   double margin_sq = 0;
-  bool warned_prev = false;
-  std::vector<double> warning_onsets;
   const double dt = estimates.size() > 1 ? estimates[1].time - estimates[0].time : 0.01;
   for (std::size_t k = 0; k < estimates.size(); ++k) {
     const std::size_t i = k * stride;
     if (i >= truth.size()) break;
     const TruthRecord& r = truth[i];
     const Estimate& e = estimates[k];
-    const bool standing = r.contact_force_W.z() > 0 && std::isfinite(r.cop_U.x());
-    const double true_margin = standing ? NormalizedMargin(rect, r.cop_U) : -1.0;
-    if (!m.event && true_margin < config.event_margin) {
-      m.event = true;
-      m.event_time = r.t;
-    }
-    if (e.warning && !warned_prev) warning_onsets.push_back(e.time);
-    warned_prev = e.warning;
-    if (e.warning && m.first_warning < 0) m.first_warning = e.time;
+    times.push_back(e.time);
+    warnings.push_back(e.warning);
     if (!e.valid) {
       ++m.invalid;
       continue;
     }
-    // Accuracy is scored while the machine stands: up to the tip-over onset. Past it the base
-    // rotates about an edge, which no on-board estimator here models.
-    if (!standing || (m.event && r.t > m.event_time)) continue;
+    const bool standing = r.contact_force_W.z() > 0 && std::isfinite(r.cop_U.x());
+    if (!standing) continue;
+    if (r.edge_load != SupportEdge::kNone) {
+      // The true CoP is on an edge: does the estimate say the machine pivots on it?
+      ++m.edge_samples;
+      const Eigen::Vector2d& p = e.point;
+      const bool beyond = (r.edge_load == SupportEdge::kFront && p.x() >= rect.half_length) ||
+                          (r.edge_load == SupportEdge::kRear && p.x() <= -rect.half_length) ||
+                          (r.edge_load == SupportEdge::kLeft && p.y() >= rect.half_width) ||
+                          (r.edge_load == SupportEdge::kRight && p.y() <= -rect.half_width);
+      if (beyond) ++m.edge_beyond;
+      continue;
+    }
     ex.push_back(e.point.x()), ey.push_back(e.point.y());
     tx.push_back(r.cop_U.x()), ty.push_back(r.cop_U.y());
-    const double dm = e.normalized_margin - true_margin;
+    const double dm = e.normalized_margin - NormalizedMargin(rect, r.cop_U);
     margin_sq += dm * dm;
   }
   m.samples = static_cast<int>(ex.size());
   m.x = Axis(ex, tx, dt);
   m.y = Axis(ey, ty, dt);
   m.margin_rmse = m.samples > 0 ? std::sqrt(margin_sq / m.samples) : 0.0;
-  if (m.event) {
-    m.missed = !(m.first_warning >= 0 && m.first_warning <= m.event_time);
-    m.lead_time = m.missed ? 0.0 : m.event_time - m.first_warning;
-  }
-  for (double t : warning_onsets) {
-    if (m.event && t >= m.event_time) continue;  // warnings during the event are not false
-    if (!(m.event && m.event_time - t <= config.warning_horizon)) {
-      ++m.false_alarms;
-    }
-  }
+  m.warnings = ScoreWarnings(times, warnings, event_time, config.warning_horizon,
+                             config.startup_time);
   return m;
 }
 

@@ -1,12 +1,21 @@
-// Accuracy of one estimator against the ground truth over one case, in U's ground plane:
-// errors e(t) = estimate(t) - true CoP(t) at the sensor samples where the machine stands
-// (contact force > 0), the estimate is valid, and the tip-over onset (the true CoP's normalised
-// margin below event_margin) has not yet come. Warnings are scored over the whole run.
+// Accuracy and warnings of one estimator against the ground truth over one case
+// (docs/experiments.md, "Metrics").
+// - Accuracy, in U's ground plane: errors e(t) = estimate(t) - true CoP(t) at the sensor
+//   samples where the machine stands (contact force > 0), the estimate is valid and the true
+//   CoP is interior (no edge loading). During edge loading (the true CoP on an edge of the
+//   support) the score is whether the estimate says "beyond that edge".
+// - Warnings, by episode (a maximal run of consecutive warning samples). An episode that
+//   begins before startup_time (filters not yet settled) is a start-up warning: reported apart,
+//   neither a lead nor a false alarm. Lead time = event time minus the onset of the latest
+//   episode that begun at or before the event and is still active at it or ended at most
+//   warning_horizon before it. False alarm: an episode begun before the event (or in a run
+//   without one) that ended more than warning_horizon before the event.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "dynamics/tip_events.h"
 #include "dynamics/truth_record.h"
 #include "estimation/sensor_sample.h"
 #include "experiments/case_inputs.h"
@@ -19,23 +28,39 @@ struct AxisMetrics {
   double jitter = 0;  // RMS of the error's sample-to-sample change: noise, not tracking [m]
 };
 
-struct EstimatorMetrics {
-  std::string label;
-  int samples = 0;         // samples compared
-  int invalid = 0;         // samples whose estimate was invalid
-  AxisMetrics x, y;
-  double margin_rmse = 0;  // normalised-margin error [-]
-  bool event = false;      // the truth reached the event margin
-  double event_time = -1;  // [s]
-  double first_warning = -1;  // first warning of the estimator [s]; -1 none
-  double lead_time = 0;    // event_time - first warning at or before it [s] (0 if none)
-  bool missed = false;     // an event with no warning at or before it
-  int false_alarms = 0;    // warning onsets with no event within the horizon
+// Warnings against one event time, by episode.
+struct WarningScore {
+  int episodes = 0;          // all episodes, start-up ones included
+  int startup_warnings = 0;  // episodes begun before startup_time
+  double first_warning = -1;  // onset of the first episode after start-up [s]; -1 none
+  double warning_onset = -1;  // onset of the episode the lead counts from [s]; -1 none
+  double lead_time = 0;       // event time - warning_onset [s] (0 if none)
+  bool missed = false;        // an event with no such episode
+  int false_alarms = 0;
 };
 
-// `truth` at the recording rate, `estimates` at the sensor rate (stride records apart).
+// `t` and `warning` per sample (equal sizes, t increasing); event_time < 0: no event.
+WarningScore ScoreWarnings(const std::vector<double>& t, const std::vector<bool>& warning,
+                           double event_time, double horizon, double startup_time);
+
+struct EstimatorMetrics {
+  std::string label;
+  int samples = 0;         // interior samples compared
+  int invalid = 0;         // samples whose estimate was invalid
+  AxisMetrics x, y;
+  double margin_rmse = 0;  // normalised-margin error over the interior samples [-]
+  int edge_samples = 0;    // valid samples during edge loading
+  int edge_beyond = 0;     // of those, estimates at or beyond the loaded edge
+  bool event = false;      // the truth's event (metrics.event) happened
+  double event_time = -1;  // [s]
+  WarningScore warnings;
+};
+
+// `truth` at the recording rate, `estimates` at the sensor rate (stride records apart);
+// `event_time` the time of the configured event in this truth (< 0: none).
 EstimatorMetrics EvaluateEstimator(const std::string& label, const std::vector<TruthRecord>& truth,
                                    std::size_t stride, const std::vector<Estimate>& estimates,
-                                   const ExcavatorModel& truth_model, const MetricsConfig& config);
+                                   const ExcavatorModel& truth_model, const MetricsConfig& config,
+                                   double event_time);
 
 }  // namespace tiplab

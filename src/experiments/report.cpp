@@ -51,17 +51,25 @@ std::vector<Json> ReadCases(const std::string& dir) {
 
 std::string Num(double v) { return fmt::format("{:.9g}", v); }
 
+// A truth event's time from a case file [s]; -1 never.
+double CaseEvent(const Json& c, const char* name) { return c["events"][name].get<double>(); }
+
 std::string MetricsCsv(const std::vector<Json>& cases) {
   std::string csv =
       "case,scenario,point,seed_index,estimator,status,samples,invalid,rmse_x,max_abs_x,p95_x,"
-      "bias_x,lag_x,jitter_x,rmse_y,max_abs_y,p95_y,bias_y,lag_y,jitter_y,margin_rmse,event,"
-      "event_time,first_warning,lead_time,missed,false_alarms,tipover_time\n";
+      "bias_x,lag_x,jitter_x,rmse_y,max_abs_y,p95_y,bias_y,lag_y,jitter_y,margin_rmse,"
+      "edge_samples,edge_beyond,event,event_time,episodes,startup_warnings,first_warning,"
+      "warning_onset,lead_time,missed,false_alarms,edge_loading_time,no_return_time,"
+      "tipover_time\n";
   for (const Json& c : cases) {
     const std::string head = fmt::format("{},\"{}\",\"{}\",{}", c["index"].get<long>(),
                                          c["scenario"].get<std::string>(),
                                          c["point"].get<std::string>(), c["seed_index"].get<int>());
+    const std::string truth_events =
+        fmt::format("{},{},{}", Num(CaseEvent(c, "edge_loading")), Num(CaseEvent(c, "no_return")),
+                    Num(c["tipover_time"].get<double>()));
     if (!c["simulation_ok"].get<bool>()) {
-      csv += head + ",,failed" + std::string(21, ',') + Num(c["tipover_time"].get<double>()) + "\n";
+      csv += head + ",,failed" + std::string(27, ',') + truth_events + "\n";
       continue;
     }
     for (const Json& e : c["estimators"]) {
@@ -70,13 +78,15 @@ std::string MetricsCsv(const std::vector<Json>& cases) {
         return fmt::format("{},{},{},{},{},{}", Num(x["rmse"]), Num(x["max_abs"]), Num(x["p95"]),
                            Num(x["bias"]), Num(x["lag"]), Num(x["jitter"]));
       };
-      csv += fmt::format("{},{},ok,{},{},{},{},{},{},{},{},{},{},{},{}\n", head,
+      csv += fmt::format("{},{},ok,{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", head,
                          e["label"].get<std::string>(), e["samples"].get<int>(),
                          e["invalid"].get<int>(), ax("x"), ax("y"), Num(e["margin_rmse"]),
+                         e["edge_samples"].get<int>(), e["edge_beyond"].get<int>(),
                          int(e["event"].get<bool>()), Num(e["event_time"]),
-                         Num(e["first_warning"]), Num(e["lead_time"]),
+                         e["episodes"].get<int>(), e["startup_warnings"].get<int>(),
+                         Num(e["first_warning"]), Num(e["warning_onset"]), Num(e["lead_time"]),
                          int(e["missed"].get<bool>()), e["false_alarms"].get<int>(),
-                         Num(c["tipover_time"].get<double>()));
+                         truth_events);
     }
   }
   return csv;

@@ -37,6 +37,7 @@ struct TruthEntry {
   bool ok = false;
   std::string failure;
   double tipover_time = -1;
+  TipEvents events;
   std::vector<TruthRecord> records;
 };
 
@@ -66,6 +67,7 @@ void EnsureTruth(TruthEntry& t, const CaseInputs& c, const ExperimentSpec& e,
     t.ok = res.ok;
     t.failure = res.failure;
     t.tipover_time = res.tipover_time;
+    t.events = res.events;
     t.records = std::move(res.records);
   } catch (const std::exception& ex) {
     t.ok = false;
@@ -115,18 +117,24 @@ Json MetricsJson(const EstimatorMetrics& m) {
     return Json{{"rmse", a.rmse}, {"max_abs", a.max_abs}, {"p95", a.p95}, {"bias", a.bias},
                 {"lag", a.lag}, {"jitter", a.jitter}};
   };
+  const WarningScore& w = m.warnings;
   return Json{{"label", m.label},
               {"samples", m.samples},
               {"invalid", m.invalid},
               {"x", axis(m.x)},
               {"y", axis(m.y)},
               {"margin_rmse", m.margin_rmse},
+              {"edge_samples", m.edge_samples},
+              {"edge_beyond", m.edge_beyond},
               {"event", m.event},
               {"event_time", m.event_time},
-              {"first_warning", m.first_warning},
-              {"lead_time", m.lead_time},
-              {"missed", m.missed},
-              {"false_alarms", m.false_alarms}};
+              {"episodes", w.episodes},
+              {"startup_warnings", w.startup_warnings},
+              {"first_warning", w.first_warning},
+              {"warning_onset", w.warning_onset},
+              {"lead_time", w.lead_time},
+              {"missed", w.missed},
+              {"false_alarms", w.false_alarms}};
 }
 
 // Returns whether the case's simulation succeeded.
@@ -141,12 +149,24 @@ bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
   j["scenario_index"] = c.id.scenario;
   j["point"] = c.point_label;
   j["point_index"] = c.id.point;
+  {
+    const SweepPoint& sp = e.points[static_cast<std::size_t>(c.id.point)];
+    const Condition& cond = e.conditions[static_cast<std::size_t>(sp.condition)];
+    Json axes = Json::object();
+    for (const auto& [axis, value] : cond.values) axes[axis] = value;
+    j["condition_index"] = sp.condition;
+    j["condition"] = cond.label;
+    j["condition_axes"] = axes;
+    j["sweep_index"] = sp.sweep_index;
+  }
   j["seed_index"] = c.id.seed;
   j["seed"] = std::to_string(c.seed);
   j["truth"] = HashText(c.physical_key);
   j["simulation_ok"] = truth->ok;
   j["simulation_failure"] = truth->failure;
   j["tipover_time"] = truth->tipover_time;
+  j["events"] = TipEventsJson(truth->events);
+  j["metrics_event"] = TipEventNames()[static_cast<std::size_t>(c.metrics.event)];
   j["truth_records"] = truth->records.size();
   Json ests = Json::array();
   if (truth->ok && !truth->records.empty()) {
@@ -162,7 +182,8 @@ bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
       out.reserve(samples.size());
       for (const SensorSample& s : samples) out.push_back(est->update(s));
       ests.push_back(MetricsJson(
-          EvaluateEstimator(re.label, truth->records, stride, out, c.model, c.metrics)));
+          EvaluateEstimator(re.label, truth->records, stride, out, c.model, c.metrics,
+                            EventTime(truth->events, c.metrics.event))));
       all.push_back(std::move(out));
     }
     if (e.time_series) {

@@ -95,6 +95,9 @@ SummaryTable BuildSummary(const std::vector<Json>& cases) {
       a.row.scenario_index = s, a.row.point_index = p;
       a.row.scenario = c["scenario"].get<std::string>();
       a.row.point = c["point"].get<std::string>();
+      a.row.condition = c["condition"].get<std::string>();
+      a.row.condition_index = c["condition_index"].get<int>();
+      a.row.sweep_index = c["sweep_index"].get<int>();
       a.row.estimator = label;
       ++a.row.cases;
       a.rmse_x.push_back(e["x"]["rmse"]), a.p95_x.push_back(e["x"]["p95"]);
@@ -110,6 +113,9 @@ SummaryTable BuildSummary(const std::vector<Json>& cases) {
         }
       }
       a.row.false_alarms += e["false_alarms"].get<int>();
+      a.row.startup_warnings += e["startup_warnings"].get<int>();
+      a.row.edge_samples += e["edge_samples"].get<int>();
+      a.row.edge_beyond += e["edge_beyond"].get<int>();
     }
   }
   SummaryTable t;
@@ -128,13 +134,15 @@ std::string SummaryCsv(const SummaryTable& t) {
   std::string csv =
       "scenario,point,estimator,cases,failed,rmse_x,rmse_x_ci,p95_x,p95_x_ci,max_x,max_x_ci,"
       "bias_x,bias_x_ci,lag_x,lag_x_ci,jitter_x,jitter_x_ci,rmse_y,rmse_y_ci,margin_rmse,"
-      "margin_rmse_ci,lead_time,lead_time_ci,events,missed,false_alarms\n";
+      "margin_rmse_ci,lead_time,lead_time_ci,events,missed,false_alarms,startup_warnings,"
+      "edge_samples,edge_beyond\n";
   const auto st = [](const Stat& s) { return fmt::format("{:.9g},{:.9g}", s.mean, s.ci); };
   for (const SummaryRow& r : t.rows) {
-    csv += fmt::format("\"{}\",\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.scenario,
-                       r.point, r.estimator, r.cases, r.failed, st(r.rmse_x), st(r.p95_x),
-                       st(r.max_x), st(r.bias_x), st(r.lag_x), st(r.jitter_x), st(r.rmse_y),
-                       st(r.margin_rmse), st(r.lead_time), r.events, r.missed, r.false_alarms);
+    csv += fmt::format("\"{}\",\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       r.scenario, r.point, r.estimator, r.cases, r.failed, st(r.rmse_x),
+                       st(r.p95_x), st(r.max_x), st(r.bias_x), st(r.lag_x), st(r.jitter_x),
+                       st(r.rmse_y), st(r.margin_rmse), st(r.lead_time), r.events, r.missed,
+                       r.false_alarms, r.startup_warnings, r.edge_samples, r.edge_beyond);
   }
   return csv;
 }
@@ -147,17 +155,24 @@ std::string SummaryMarkdown(const SummaryTable& t, const std::string& title,
         "forward, y left, in mm (mean ± 95 % CI over seeds where there are several). Lag: the "
         "shift of the truth that best matches the estimate (ms, positive = the estimate trails). "
         "Jitter: RMS sample-to-sample change of the error (noise). Margin: RMS error of the "
-        "normalised stability margin. Lead: warning time before the true CoP reaches the event "
-        "margin (s); missed: events without an earlier warning.\n\n";
+        "normalised stability margin. Errors are scored while the true CoP is interior; during "
+        "edge loading, \"beyond\" counts the estimates at or beyond the loaded edge. Lead: the "
+        "event time (metrics.event) minus the onset of the warning episode active at it or ended "
+        "within the horizon before it (s, over the cases that were warned); missed: events "
+        "without such an episode; false alarms and start-up warnings (episodes begun while the "
+        "filters settle, not scored) are counted per episode.\n\n";
   md += "| scenario | sweep point | estimator | n | RMSE x | p95 x | max x | bias x | lag x [ms] | "
-        "jitter x | RMSE y | margin RMSE | lead [s] | missed / events | false alarms |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "jitter x | RMSE y | margin RMSE | beyond / edge samples | lead [s] | missed / events | "
+        "false alarms | start-up warnings |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const SummaryRow& r : t.rows) {
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} / {} | {} |\n",
-                      r.scenario, r.point, r.estimator, r.cases, Mm(r.rmse_x), Mm(r.p95_x),
-                      Mm(r.max_x), Mm(r.bias_x), Plain(r.lag_x, 1e3, 0), Mm(r.jitter_x),
-                      Mm(r.rmse_y), Plain(r.margin_rmse, 1.0, 3), Plain(r.lead_time, 1.0, 3),
-                      r.missed, r.events, r.false_alarms);
+    md += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} / {} | {} | {} / {} | "
+        "{} | {} |\n",
+        r.scenario, r.point, r.estimator, r.cases, Mm(r.rmse_x), Mm(r.p95_x), Mm(r.max_x),
+        Mm(r.bias_x), Plain(r.lag_x, 1e3, 0), Mm(r.jitter_x), Mm(r.rmse_y),
+        Plain(r.margin_rmse, 1.0, 3), r.edge_beyond, r.edge_samples, Plain(r.lead_time, 1.0, 3),
+        r.missed, r.events, r.false_alarms, r.startup_warnings);
   }
   std::string failed;
   for (const Json& c : cases) {

@@ -22,6 +22,10 @@ struct SummaryRow {
   int failed = 0;
   Stat rmse_x, p95_x, max_x, bias_x, lag_x, jitter_x, rmse_y, margin_rmse, lead_time;
   int events = 0, missed = 0, false_alarms = 0;
+  int startup_warnings = 0;              // warning episodes begun before metrics.startup_time
+  int edge_samples = 0, edge_beyond = 0;  // samples under edge loading; estimates beyond the edge
+  int condition_index = 0, sweep_index = 0;  // of the point (experiment.h)
+  std::string condition;
 };
 
 struct SummaryTable {

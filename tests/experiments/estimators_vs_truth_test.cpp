@@ -154,7 +154,7 @@ TEST(EstimatorsVsTruth, BaseRockingAddsNothingWhenTheBaseDoesNotTurn) {
 }
 
 // On the paper's Table 4 inputs (kinematic drive; the base rocks hard before the machine tips),
-// scored by the experiments' own metric up to the tip-over onset: tilting gravity by the IMU
+// scored by the experiments' own metric while the true CoP is interior: tilting gravity by the IMU
 // beats SCZMP, and adding the base's rotation from the IMU rates beats both.
 TEST(EstimatorsVsTruth, BaseRockingFromTheImuBeatsSczmpWhereTheBaseRocks) {
   const ExcavatorModel m = testing::BundledModel("paper_scale");
@@ -179,7 +179,7 @@ TEST(EstimatorsVsTruth, BaseRockingFromTheImuBeatsSczmpWhereTheBaseRocks) {
   p.kalman.length_sigma = 1e-6;
   const auto rmse = [&](const std::string& name, const EstimatorParams& q) {
     return EvaluateEstimator(name, res.records, stride, RunEstimator(name, q, kin, samples), m,
-                             MetricsConfig{})
+                             MetricsConfig{}, EventTime(res.events, TipEvent::kNoReturn))
         .x.rmse;
   };
   EstimatorParams imu = p;
@@ -188,7 +188,7 @@ TEST(EstimatorsVsTruth, BaseRockingFromTheImuBeatsSczmpWhereTheBaseRocks) {
   rock.kalman.base_rocking = true;
   const double sczmp = rmse("sczmp", p), k_imu = rmse("kalman_zmp", imu),
                k_rock = rmse("kalman_zmp", rock);
-  std::printf("Table 4, RMSE x before the tip-over onset [mm]: sczmp %.2f, kalman+imu %.2f, "
+  std::printf("Table 4, RMSE x while the true CoP is interior [mm]: sczmp %.2f, kalman+imu %.2f, "
               "kalman+imu+rocking %.2f\n", 1e3 * sczmp, 1e3 * k_imu, 1e3 * k_rock);
   EXPECT_LT(k_imu, sczmp);
   EXPECT_LT(k_rock, k_imu);

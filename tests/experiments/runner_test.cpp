@@ -121,6 +121,15 @@ TEST_F(RunnerTest, RefusesAFolderOfAnotherExperiment) {
   EXPECT_EQ(Slurp(dir("r") + "/summary.csv"), before);  // nothing overwritten
 }
 
+// A condition matrix of one axis, two grounds.
+const std::string kTwoGrounds =
+    "conditions:\n"
+    "  axes:\n"
+    "    - name: ground\n"
+    "      values:\n"
+    "        - {label: a, set: {model.ground.stiffness: 1.0e8}}\n"
+    "        - {label: b, set: {model.ground.stiffness: 2.0e8}}\n";
+
 // Writes a variant of the tiny experiment with one replacement and returns its path.
 std::string Variant(const fs::path& root, const std::string& from, const std::string& to) {
   std::string text = Slurp(kTiny);
@@ -148,6 +157,16 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
       {"path: sensors.joint_accel_noise", "path: weather.rain", "must start with one of"},
       {"seeds: {base: 7, count: 3}", "seeds: {base: 7, count: 3, colour: red}", "seeds.colour: unknown key"},
       {"sample_rate: 100", "sample_rate: 300", "does not divide the ground truth's output rate"},
+      {"event: no_return", "event: cop_margin",
+       "variant.yaml:22:18: metrics.event: unknown value 'cop_margin' (expected one of: "
+       "front_liftoff, rear_liftoff, edge_loading, no_return, no_return_dynamic, tipover)"},
+      {"warning_horizon: 1.0", "warning_horizon: -1.0",
+       "variant.yaml:22:46: metrics.warning_horizon: must be positive, got -1.0"},
+      {"sweep:", kTwoGrounds + "  max_cases: 20\nsweep:",
+       "variant.yaml:26:3: conditions: the condition matrix has more than max_cases = 20 cases "
+       "(2 conditions x 12 cases each)"},
+      {"sweep:", kTwoGrounds + "      - {label: b, set: {model.ground.stiffness: 3.0e8}}\nsweep:",
+       "conditions.axes[0].values[2]: condition value 'b' used twice on axis 'ground'"},
   };
   for (const Case& c : cases) {
     const std::string file = Variant(root_, c.from, c.to);
@@ -164,6 +183,33 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
   const Result bad = Tiplab("run " + kTiny + " --out " + dir("x") + " --shard two --no-plots");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("expected I/N"));
+}
+
+// Conditions multiply the sweep points (condition major); each case names its condition, the
+// overrides reach the truth model, and the summary has a row per condition and sweep point.
+TEST_F(RunnerTest, ConditionMatrixCrossesTheSweepPoints) {
+  std::string text = Slurp(Variant(root_, "sweep:", kTwoGrounds + "sweep:"));
+  text.replace(text.find("count: 3"), 8, "count: 1");
+  text.replace(text.find("values: [0.5, 2.0]"), 18, "values: [2.0]");
+  const fs::path file = root_ / "conditions.yaml";
+  std::ofstream(file) << text;
+  ASSERT_EQ(Tiplab("run " + file.string() + " --out " + dir("c") + " --no-plots --quiet").exit_code, 0);
+  // 1 scenario x (2 conditions x 2 sweep points) x 1 seed = 4 cases, 4 ground truths.
+  const std::string c0 = Slurp(dir("c") + "/cases/case_000000.json");
+  const std::string c3 = Slurp(dir("c") + "/cases/case_000003.json");
+  EXPECT_FALSE(fs::exists(dir("c") + "/cases/case_000004.json"));
+  EXPECT_THAT(c0, HasSubstr("\"condition\": \"ground=a\""));
+  EXPECT_THAT(c0, HasSubstr("\"sweep_index\": 0"));
+  EXPECT_THAT(c3, HasSubstr("\"condition\": \"ground=b\""));
+  EXPECT_THAT(c3, HasSubstr("\"point\": \"ground=b | scenario.commands.boom.amplitude=0.08, "
+                            "sensors.joint_accel_noise=2.0\""));
+  EXPECT_THAT(c3, HasSubstr("\"events\": {"));
+  std::size_t truths = 0;
+  for (const auto& e : fs::directory_iterator(dir("c") + "/truth")) truths += e.is_regular_file();
+  EXPECT_EQ(truths, 4u);
+  EXPECT_THAT(Slurp(dir("c") + "/summary.md"),
+              HasSubstr("| ground=b | scenario.commands.boom.amplitude=0.08, "
+                        "sensors.joint_accel_noise=2.0 | cog |"));
 }
 
 }  // namespace

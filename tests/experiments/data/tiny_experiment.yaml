@@ -19,7 +19,7 @@ estimators:
   - name: sczmp
     params: {accel_source: measured}
   - {name: kalman_zmp}
-metrics: {event_margin: 0.05, warning_horizon: 1.0}
+metrics: {event: no_return, warning_horizon: 1.0, startup_time: 0.2}
 seeds: {base: 7, count: 3}
 outputs: {time_series: true, truth_series: true, paper_claims: false}
 sweep:
