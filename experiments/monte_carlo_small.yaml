@@ -35,6 +35,6 @@ estimators:
 metrics:
   event: no_return            # the mass centre past the vertical plane through the tipping edge
   startup_time: 0.2           # warning episodes begun earlier are start-up warnings, reported apart
-  warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm
+  warning_horizon: 1.0        # an episode ended over 1 s before the event is a false alarm
 seeds: {base: 1, count: 30}
 outputs: {time_series: false, truth_series: false, paper_claims: false}

@@ -38,7 +38,7 @@ estimators:
 metrics:
   event: no_return            # the mass centre past the vertical plane through the tipping edge
   startup_time: 0.2           # warning episodes begun earlier are start-up warnings, reported apart
-  warning_horizon: 1.0        # a warning with no event within 1 s is a false alarm
+  warning_horizon: 1.0        # an episode ended over 1 s before the event is a false alarm
 seeds: {base: 20261213, count: 3}     # few seeds: the matrix, not the noise, is what varies
 # The parameters the paper leaves open, as a condition matrix (docs/experiments.md, "Condition
 # matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions.

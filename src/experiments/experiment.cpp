@@ -261,8 +261,11 @@ ExperimentSpec LoadExperiment(const std::string& path) {
         condition_text += " " + key + "=" + LabelText(value);
       }
       for (const SweepPoint& sp : e.points) {
-        SweepPoint n = sp;
+        // A fresh point: assigning a YAML::Node over another writes through to the node it
+        // refers to (yaml-cpp), so settings are only ever copy-constructed, never assigned.
+        SweepPoint n;
         n.condition = static_cast<int>(c);
+        n.sweep_index = sp.sweep_index;
         n.settings = sets[c].settings;
         n.settings.insert(n.settings.end(), sp.settings.begin(), sp.settings.end());
         n.label = sets[c].condition.label + (sp.label == "base" ? "" : " | " + sp.label);

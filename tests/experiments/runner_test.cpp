@@ -165,7 +165,7 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
       {"sweep:", kTwoGrounds + "  max_cases: 20\nsweep:",
        "variant.yaml:26:3: conditions: the condition matrix has more than max_cases = 20 cases "
        "(2 conditions x 12 cases each)"},
-      {"sweep:", kTwoGrounds + "      - {label: b, set: {model.ground.stiffness: 3.0e8}}\nsweep:",
+      {"sweep:", kTwoGrounds + "        - {label: b, set: {model.ground.stiffness: 3.0e8}}\nsweep:",
        "conditions.axes[0].values[2]: condition value 'b' used twice on axis 'ground'"},
   };
   for (const Case& c : cases) {
