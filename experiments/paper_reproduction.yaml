@@ -41,25 +41,27 @@ metrics:
   warning_horizon: 1.0        # an episode ended over 1 s before the event is a false alarm
 seeds: {base: 20261213, count: 3}     # few seeds: the matrix, not the noise, is what varies
 # The parameters the paper leaves open, as a condition matrix (docs/experiments.md, "Condition
-# matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions.
+# matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions. The first value of
+# each axis is the scenarios' and model's own, so condition C0 is the unmodified case (the one
+# plotted).
 conditions:
   axes:
     - name: ground             # today's Winkler ground p = k d (models/paper_scale.yaml ground:)
       values:
-        - {label: rigid-like, set: {model.ground.stiffness: 1.0e10}}      # a concrete floor
-        - {label: stiff mat, set: {model.ground.stiffness: 1.5e8}}        # the mat, 1.5 x stiffer
         - {label: mat, set: {model.ground.stiffness: 1.0e8}}              # the model's default
+        - {label: stiff mat, set: {model.ground.stiffness: 1.5e8}}        # the mat, 1.5 x stiffer
+        - {label: rigid-like, set: {model.ground.stiffness: 1.0e10}}      # a concrete floor
         - {label: firm soil, set: {model.ground.stiffness: 3.0e7}}
         - {label: soft soil, set: {model.ground.stiffness: 1.0e7}}
     - name: frequency          # of the sinusoidal cylinder velocities (not in the paper)
       values:
+        - label: 1 Hz          # the scenarios' own
+          set: {scenario.commands.boom.frequency: 1.0, scenario.commands.arm.frequency: 1.0,
+                scenario.commands.bucket.frequency: 1.0}
         - label: 0.7 Hz        # the strokes A / (pi f) fit only from near the retracted ends
           set: {scenario.commands.boom.frequency: 0.7, scenario.commands.arm.frequency: 0.7,
                 scenario.commands.bucket.frequency: 0.7,
                 scenario.posture.strokes: [0.002, 0.005, 0.020]}
-        - label: 1 Hz
-          set: {scenario.commands.boom.frequency: 1.0, scenario.commands.arm.frequency: 1.0,
-                scenario.commands.bucket.frequency: 1.0}
     - name: contact            # contact refinement: grid points along each track
       values:
         - {label: default, set: {model.undercarriage.contact_points_along: 20}}
