@@ -7,7 +7,7 @@
 // - Warnings, by episode (a maximal run of consecutive warning samples). An episode that
 //   begins before startup_time (filters not yet settled) is a start-up warning: reported apart,
 //   neither a lead nor a false alarm. Lead time = event time minus the onset of the latest
-//   episode that begun at or before the event and is still active at it or ended at most
+//   episode that began at or before the event and is still active at it or ended at most
 //   warning_horizon before it. False alarm: an episode begun before the event (or in a run
 //   without one) that ended more than warning_horizon before the event.
 #pragma once

@@ -193,7 +193,8 @@ TEST_F(RunnerTest, ConditionMatrixCrossesTheSweepPoints) {
   text.replace(text.find("values: [0.5, 2.0]"), 18, "values: [2.0]");
   const fs::path file = root_ / "conditions.yaml";
   std::ofstream(file) << text;
-  ASSERT_EQ(Tiplab("run " + file.string() + " --out " + dir("c") + " --no-plots --quiet").exit_code, 0);
+  ASSERT_EQ(Tiplab("run " + file.string() + " --out " + dir("c") + " --no-plots --quiet").exit_code,
+            0);
   // 1 scenario x (2 conditions x 2 sweep points) x 1 seed = 4 cases, 4 ground truths.
   const std::string c0 = Slurp(dir("c") + "/cases/case_000000.json");
   const std::string c3 = Slurp(dir("c") + "/cases/case_000003.json");
