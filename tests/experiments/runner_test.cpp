@@ -36,6 +36,14 @@ Result Tiplab(const std::string& args) {
   return {WEXITSTATUS(rc), ss.str()};
 }
 
+// Runs tiplab; a failure carries its exit code and output (a flaky run then says why).
+::testing::AssertionResult Runs(const std::string& args) {
+  const Result r = Tiplab(args);
+  if (r.exit_code == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "tiplab " << args << " exited " << r.exit_code << ":\n"
+                                       << r.output;
+}
+
 std::string Slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
@@ -61,8 +69,11 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id too: other checkouts on the same machine run the same tests at once.
     root_ = fs::temp_directory_path() /
-            ("tiplab_runner_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("tiplab_runner_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -72,13 +83,13 @@ class RunnerTest : public ::testing::Test {
 };
 
 TEST_F(RunnerTest, OneAndTwoThreadsGiveTheSameBytes) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("t1") + " --threads 1 --no-plots").exit_code, 0);
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("t2") + " --threads 2 --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("t1") + " --threads 1 --no-plots"));
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("t2") + " --threads 2 --no-plots"));
   ExpectSameResults(dir("t1"), dir("t2"));
 }
 
 TEST_F(RunnerTest, ShardsMergeToTheSingleRun) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("one") + " --threads 2 --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("one") + " --threads 2 --no-plots"));
   for (int i = 0; i < 3; ++i) {
     const Result r = Tiplab("run " + kTiny + " --out " + dir("s" + std::to_string(i)) + " --shard " +
                          std::to_string(i) + "/3 --threads 1 --no-plots");
@@ -92,8 +103,8 @@ TEST_F(RunnerTest, ShardsMergeToTheSingleRun) {
 }
 
 TEST_F(RunnerTest, AKilledRunResumesAndEndsIdentical) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("full") + " --no-plots").exit_code, 0);
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("cut") + " --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("full") + " --no-plots"));
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("cut") + " --no-plots"));
   // As if killed: two finished cases lost, one half-written file left behind.
   fs::remove(dir("cut") + "/cases/case_000003.json");
   fs::remove(dir("cut") + "/cases/case_000010.json");
@@ -106,7 +117,7 @@ TEST_F(RunnerTest, AKilledRunResumesAndEndsIdentical) {
 }
 
 TEST_F(RunnerTest, RefusesAFolderOfAnotherExperiment) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("r") + " --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("r") + " --no-plots"));
   const std::string other = dir("other.yaml");
   std::string text = Slurp(kTiny);
   text.replace(text.find("name: tiny"), 10, "name: tiny2");
@@ -193,8 +204,7 @@ TEST_F(RunnerTest, ConditionMatrixCrossesTheSweepPoints) {
   text.replace(text.find("values: [0.5, 2.0]"), 18, "values: [2.0]");
   const fs::path file = root_ / "conditions.yaml";
   std::ofstream(file) << text;
-  ASSERT_EQ(Tiplab("run " + file.string() + " --out " + dir("c") + " --no-plots --quiet").exit_code,
-            0);
+  ASSERT_TRUE(Runs("run " + file.string() + " --out " + dir("c") + " --no-plots --quiet"));
   // 1 scenario x (2 conditions x 2 sweep points) x 1 seed = 4 cases, 4 ground truths.
   const std::string c0 = Slurp(dir("c") + "/cases/case_000000.json");
   const std::string c3 = Slurp(dir("c") + "/cases/case_000003.json");
