@@ -36,6 +36,14 @@ Result Tiplab(const std::string& args) {
   return {WEXITSTATUS(rc), ss.str()};
 }
 
+// Runs tiplab; a failure carries its exit code and output (a flaky run then says why).
+::testing::AssertionResult Runs(const std::string& args) {
+  const Result r = Tiplab(args);
+  if (r.exit_code == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "tiplab " << args << " exited " << r.exit_code << ":\n"
+                                       << r.output;
+}
+
 std::string Slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
@@ -61,10 +69,11 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    // The process id keeps concurrent suites (two build trees, two users) out of each other's way.
+    // The process id too: other checkouts on the same machine run the same tests at once.
     root_ = fs::temp_directory_path() /
-            ("tiplab_runner_" + std::to_string(::getpid()) + "_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("tiplab_runner_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -74,13 +83,13 @@ class RunnerTest : public ::testing::Test {
 };
 
 TEST_F(RunnerTest, OneAndTwoThreadsGiveTheSameBytes) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("t1") + " --threads 1 --no-plots").exit_code, 0);
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("t2") + " --threads 2 --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("t1") + " --threads 1 --no-plots"));
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("t2") + " --threads 2 --no-plots"));
   ExpectSameResults(dir("t1"), dir("t2"));
 }
 
 TEST_F(RunnerTest, ShardsMergeToTheSingleRun) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("one") + " --threads 2 --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("one") + " --threads 2 --no-plots"));
   for (int i = 0; i < 3; ++i) {
     const Result r = Tiplab("run " + kTiny + " --out " + dir("s" + std::to_string(i)) + " --shard " +
                          std::to_string(i) + "/3 --threads 1 --no-plots");
@@ -94,8 +103,8 @@ TEST_F(RunnerTest, ShardsMergeToTheSingleRun) {
 }
 
 TEST_F(RunnerTest, AKilledRunResumesAndEndsIdentical) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("full") + " --no-plots").exit_code, 0);
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("cut") + " --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("full") + " --no-plots"));
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("cut") + " --no-plots"));
   // As if killed: two finished cases lost, one half-written file left behind.
   fs::remove(dir("cut") + "/cases/case_000003.json");
   fs::remove(dir("cut") + "/cases/case_000010.json");
@@ -108,7 +117,7 @@ TEST_F(RunnerTest, AKilledRunResumesAndEndsIdentical) {
 }
 
 TEST_F(RunnerTest, RefusesAFolderOfAnotherExperiment) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("r") + " --no-plots").exit_code, 0);
+  ASSERT_TRUE(Runs("run " + kTiny + " --out " + dir("r") + " --no-plots"));
   const std::string other = dir("other.yaml");
   std::string text = Slurp(kTiny);
   text.replace(text.find("name: tiny"), 10, "name: tiny2");
@@ -122,6 +131,15 @@ TEST_F(RunnerTest, RefusesAFolderOfAnotherExperiment) {
   EXPECT_THAT(r.output, HasSubstr("holds the results of another experiment ('tiny'"));
   EXPECT_EQ(Slurp(dir("r") + "/summary.csv"), before);  // nothing overwritten
 }
+
+// A condition matrix of one axis, two grounds.
+const std::string kTwoGrounds =
+    "conditions:\n"
+    "  axes:\n"
+    "    - name: ground\n"
+    "      values:\n"
+    "        - {label: a, set: {model.ground.stiffness: 1.0e8}}\n"
+    "        - {label: b, set: {model.ground.stiffness: 2.0e8}}\n";
 
 // Writes a variant of the tiny experiment with one replacement and returns its path.
 std::string Variant(const fs::path& root, const std::string& from, const std::string& to) {
@@ -150,6 +168,16 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
       {"path: sensors.joint_accel_noise", "path: weather.rain", "must start with one of"},
       {"seeds: {base: 7, count: 3}", "seeds: {base: 7, count: 3, colour: red}", "seeds.colour: unknown key"},
       {"sample_rate: 100", "sample_rate: 300", "does not divide the ground truth's output rate"},
+      {"event: no_return", "event: cop_margin",
+       "variant.yaml:22:18: metrics.event: unknown value 'cop_margin' (expected one of: "
+       "front_liftoff, rear_liftoff, edge_loading, no_return, no_return_dynamic, tipover)"},
+      {"warning_horizon: 1.0", "warning_horizon: -1.0",
+       "variant.yaml:22:46: metrics.warning_horizon: must be positive, got -1.0"},
+      {"sweep:", kTwoGrounds + "  max_cases: 20\nsweep:",
+       "variant.yaml:26:3: conditions: the condition matrix has more than max_cases = 20 cases "
+       "(2 conditions x 12 cases each)"},
+      {"sweep:", kTwoGrounds + "        - {label: b, set: {model.ground.stiffness: 3.0e8}}\nsweep:",
+       "conditions.axes[0].values[2]: condition value 'b' used twice on axis 'ground'"},
   };
   for (const Case& c : cases) {
     const std::string file = Variant(root_, c.from, c.to);
@@ -192,6 +220,33 @@ TEST_F(RunnerTest, ExperimentJsonDoesNotDependOnHowThePathIsTyped) {
   const std::string copy = Variant(root_, "name: tiny", "name: tiny");
   EXPECT_THAT(idFile(root_, "variant.yaml", "outside"),
               HasSubstr("\"experiment_file\": \"" + fs::canonical(copy).generic_string() + "\""));
+}
+
+// Conditions multiply the sweep points (condition major); each case names its condition, the
+// overrides reach the truth model, and the summary has a row per condition and sweep point.
+TEST_F(RunnerTest, ConditionMatrixCrossesTheSweepPoints) {
+  std::string text = Slurp(Variant(root_, "sweep:", kTwoGrounds + "sweep:"));
+  text.replace(text.find("count: 3"), 8, "count: 1");
+  text.replace(text.find("values: [0.5, 2.0]"), 18, "values: [2.0]");
+  const fs::path file = root_ / "conditions.yaml";
+  std::ofstream(file) << text;
+  ASSERT_TRUE(Runs("run " + file.string() + " --out " + dir("c") + " --no-plots --quiet"));
+  // 1 scenario x (2 conditions x 2 sweep points) x 1 seed = 4 cases, 4 ground truths.
+  const std::string c0 = Slurp(dir("c") + "/cases/case_000000.json");
+  const std::string c3 = Slurp(dir("c") + "/cases/case_000003.json");
+  EXPECT_FALSE(fs::exists(dir("c") + "/cases/case_000004.json"));
+  EXPECT_THAT(c0, HasSubstr("\"condition\": \"ground=a\""));
+  EXPECT_THAT(c0, HasSubstr("\"sweep_index\": 0"));
+  EXPECT_THAT(c3, HasSubstr("\"condition\": \"ground=b\""));
+  EXPECT_THAT(c3, HasSubstr("\"point\": \"ground=b | scenario.commands.boom.amplitude=0.08, "
+                            "sensors.joint_accel_noise=2.0\""));
+  EXPECT_THAT(c3, HasSubstr("\"events\": {"));
+  std::size_t truths = 0;
+  for (const auto& e : fs::directory_iterator(dir("c") + "/truth")) truths += e.is_regular_file();
+  EXPECT_EQ(truths, 4u);
+  EXPECT_THAT(Slurp(dir("c") + "/summary.md"),
+              HasSubstr("| ground=b | scenario.commands.boom.amplitude=0.08, "
+                        "sensors.joint_accel_noise=2.0 | cog |"));
 }
 
 }  // namespace
