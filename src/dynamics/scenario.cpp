@@ -3,7 +3,20 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/physical_bounds.h"
+
 namespace tiplab {
+namespace {
+
+// "<what> X unit outside [lo, hi] unit".
+std::string Bounded(const std::string& what, double v, const std::string& unit, double lo,
+                    double hi) {
+  std::ostringstream os;
+  os << what << " " << v << " " << unit << " outside [" << lo << ", " << hi << "] " << unit;
+  return os.str();
+}
+
+}  // namespace
 
 const char* DriveModeName(DriveMode m) {
   switch (m) {
@@ -29,8 +42,25 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
   s.location = m.location();
   s.name = m.getString("name");
   s.duration = m.getPositive("duration");
+  if (s.duration > kMaxDuration) {
+    m.get("duration").fail(Bounded("recorded time", s.duration, "s", 0, kMaxDuration));
+  }
   s.settle_time = m.getNonNegative("settle_time");
+  if (s.settle_time > kMaxSettleTime) {
+    m.get("settle_time").fail(Bounded("settling time", s.settle_time, "s", 0, kMaxSettleTime));
+  }
   s.output_rate = m.getPositive("output_rate");
+  {
+    // Records are kept in memory by the experiment runner and written by simulate.
+    const double records = std::floor(s.duration * s.output_rate) + 1;
+    if (records > kMaxRecords) {
+      std::ostringstream os;
+      os << "duration x output_rate + 1 = " << s.duration << " s x " << s.output_rate
+         << " Hz + 1 = " << records << " records; at most " << kMaxRecords
+         << " (lower the rate or shorten the run)";
+      m.get("output_rate").fail(os.str());
+    }
+  }
   const std::string drive = m.getChoice("drive", {"kinematic", "servo", "hydraulic", "passive"});
   s.drive = drive == "kinematic" ? DriveMode::kKinematic
             : drive == "servo"   ? DriveMode::kServo
@@ -46,8 +76,23 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
     if (im.has("constraint_tolerance")) {
       s.integrator.constraint_tolerance = im.getInRange("constraint_tolerance", 1e-14, 1e-3);
     }
-    if (im.has("max_step")) s.integrator.max_step = im.getPositive("max_step");
-    if (im.has("min_step")) s.integrator.min_step = im.getPositive("min_step");
+    if (im.has("max_step")) {
+      s.integrator.max_step = im.getInRange("max_step", kMinStepBound, kMaxStepBound);
+    }
+    if (im.has("min_step")) {
+      if (s.integrator.method == IntegratorMethod::kCvode) {
+        im.get("min_step").fail("min_step is for Simbody's integrators (rk_merson, cpodes); "
+                                "cvode has none");
+      }
+      s.integrator.min_step = im.getInRange("min_step", kMinStepBound, kMaxStepBound);
+    }
+    if (s.integrator.min_step > 0 && s.integrator.max_step > 0 &&
+        s.integrator.min_step > s.integrator.max_step) {
+      std::ostringstream os;
+      os << "min_step " << s.integrator.min_step << " s exceeds max_step "
+         << s.integrator.max_step << " s";
+      im.get("min_step").fail(os.str());
+    }
     if (im.has("max_steps")) {
       s.integrator.max_steps = static_cast<long>(im.getIntInRange("max_steps", 1, 1000000000));
     }
@@ -79,21 +124,24 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
   {
     const YamlMap cm = m.getMap("commands");
     const char* names[3] = {"boom", "arm", "bucket"};
-    for (int i = 0; i < 3; ++i) s.commands[i] = ReadStrokeCommand(cm.getMap(names[i]));
+    for (int i = 0; i < 3; ++i) {
+      s.commands[i] = ReadStrokeCommand(cm.getMap(names[i]), &s.input_files);
+    }
     cm.finish();
-    // The commanded stroke must stay inside the stroke range for the whole run; checked on a
-    // 1 ms grid (commands are smooth at that scale).
-    const double dt = 1e-3;
+    // The commanded stroke must stay inside the stroke range for the whole run: its extremes
+    // over [0, duration] (at the velocity's zeros and the ends, exact; a sampling grid would
+    // miss the peaks of a fast command). Commands hold still while settling.
     for (int i = 0; i < 3; ++i) {
       const double range = model.cylinders[i].stroke_range();
-      for (double t = 0; t <= s.duration + 0.5 * dt; t += dt) {
-        const double stroke = s.initial_stroke[i] + s.commands[i]->at(t).stroke;
-        if (stroke < 0 || stroke > range) {
-          std::ostringstream os;
-          os << "the commanded " << names[i] << " stroke reaches " << stroke << " m at t = " << t
-             << " s, outside its limits [0, " << range << "] m";
-          cm.get(names[i]).fail(os.str());
-        }
+      const StrokeExtent ext = s.commands[i]->extentOver(s.duration);
+      const double lo = s.initial_stroke[i] + ext.min, hi = s.initial_stroke[i] + ext.max;
+      if (!(lo >= 0 && hi <= range)) {
+        const bool low = !(lo >= 0);
+        std::ostringstream os;
+        os << "the commanded " << names[i] << " stroke reaches " << (low ? lo : hi)
+           << " m at t = " << (low ? ext.t_min : ext.t_max) << " s, outside its limits [0, "
+           << range << "] m";
+        cm.get(names[i]).fail(os.str());
       }
     }
   }
@@ -120,11 +168,24 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
   {
     const YamlMap p = m.getMap("payload");
     s.payload_mass = p.getNonNegative("mass");
+    if (s.payload_mass > kMaxBodyMass) {
+      p.get("mass").fail(Bounded("payload mass", s.payload_mass, "kg", 0, kMaxBodyMass));
+    }
     const std::vector<double> c = p.getDoubles("com", 3);
     s.payload_com = Eigen::Vector3d(c[0], c[1], c[2]);
+    const double farthest = s.payload_com.cwiseAbs().maxCoeff();
+    if (!(farthest <= kMaxGeometry)) {
+      p.get("com").fail(Bounded("payload coordinate (largest magnitude)", farthest, "m", 0,
+                                kMaxGeometry));
+    }
     p.finish();
   }
-  if (m.has("gravity")) s.gravity = m.getPositive("gravity");
+  if (m.has("gravity")) {
+    s.gravity = m.getPositive("gravity");
+    if (s.gravity < kMinGravity || s.gravity > kMaxGravity) {
+      m.get("gravity").fail(Bounded("gravity", s.gravity, "m/s^2", kMinGravity, kMaxGravity));
+    }
+  }
   if (m.has("stop_tilt_deg")) {
     s.stop_tilt = m.getAngleDeg("stop_tilt_deg");
     if (!(s.stop_tilt > 0 && s.stop_tilt < M_PI / 2)) {

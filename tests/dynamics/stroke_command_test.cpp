@@ -51,3 +51,65 @@ TEST(StrokeCommand, RampAndSeriesAreC1InVelocity) {
 
 }  // namespace
 }  // namespace tiplab
+
+namespace tiplab {
+namespace {
+
+// The extremes from extentOver against a dense sampling (an independent search): the sampled
+// extremes may only fall short of the exact ones, by at most the stroke's change over half a
+// sampling step (|v| max x dt / 2); 1e-12 covers rounding.
+void CheckExtentAgainstSampling(const StrokeCommand& c, double t_end, double v_max) {
+  const StrokeExtent e = c.extentOver(t_end);
+  const int n = 20000;
+  const double dt = t_end / n;
+  double lo = 0, hi = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double s = c.at(k * dt).stroke;
+    lo = std::min(lo, s), hi = std::max(hi, s);
+  }
+  EXPECT_LE(e.min, lo + 1e-12) << c.describe();
+  EXPECT_GE(e.max, hi - 1e-12) << c.describe();
+  EXPECT_GE(e.min, lo - v_max * dt) << c.describe();
+  EXPECT_LE(e.max, hi + v_max * dt) << c.describe();
+  // The reported times give the reported values.
+  EXPECT_DOUBLE_EQ(c.at(e.t_min).stroke, e.min);
+  EXPECT_DOUBLE_EQ(c.at(e.t_max).stroke, e.max);
+}
+
+TEST(StrokeExtent, FindsThePeakThatAOneMillisecondGridAliases) {
+  // 300 m/s at 1000 Hz, phase 0: on a 1 ms grid the stroke is a/w (1 - cos 2 pi k) = 0 at every
+  // sample, while it peaks at 2 a / w = 0.0955 m half-way between them.
+  const auto c = MakeSinusoidCommand(300.0, 1000.0, 0.0);
+  for (int k = 0; k <= 10; ++k) EXPECT_NEAR(c->at(k * 1e-3).stroke, 0.0, 1e-12);
+  const StrokeExtent e = c->extentOver(0.01);
+  const double peak = 2 * 300.0 / (2 * M_PI * 1000.0);
+  EXPECT_NEAR(e.max, peak, 1e-15);
+  EXPECT_NEAR(e.t_max, 0.5e-3, 1e-15);
+  EXPECT_NEAR(e.min, 0.0, 1e-15);
+}
+
+TEST(StrokeExtent, CostsNothingPerSecondOfRunTime) {
+  // A billion seconds of a 1 Hz sinusoid: the closed-form extremes 0 and 2 a / w (a hang here
+  // would hit the test's timeout).
+  const auto c = MakeSinusoidCommand(0.1, 1.0, 0.0);
+  const StrokeExtent e = c->extentOver(1e9);
+  EXPECT_NEAR(e.max, 2 * 0.1 / (2 * M_PI), 1e-12);
+  EXPECT_NEAR(e.min, 0.0, 1e-12);
+}
+
+TEST(StrokeExtent, AgreesWithDenseSamplingForEveryProfile) {
+  CheckExtentAgainstSampling(*MakeSinusoidCommand(0.15, 1.0, 0.3), 3.0, 0.15);
+  CheckExtentAgainstSampling(*MakeSinusoidCommand(-0.1, 2.5, 1.0, 0.7), 2.0, 0.1);
+  CheckExtentAgainstSampling(*MakeSinusoidCommand(0.05, 3.0, 0.0, 3.0), 2.0, 0.05);  // ends in the fade
+  CheckExtentAgainstSampling(*MakeRampCommand({0.0, 0.5, 1.5, 2.0}, {0.0, 0.1, -0.1, 0.05}), 2.5, 0.1);
+  CheckExtentAgainstSampling(*MakeRampCommand({0.2, 0.4}, {0.1, -0.3}), 1.0, 0.3);
+  CheckExtentAgainstSampling(
+      *MakeSeriesCommand({0.0, 0.3, 0.7, 1.0, 1.6}, {0.0, 0.05, -0.02, 0.04, -0.01}), 2.0, 0.06);
+  CheckExtentAgainstSampling(*MakeSeriesCommand({0.0, 0.1, 0.2, 0.3}, {0.2, -0.2, 0.2, -0.2}), 0.3, 0.3);
+  const StrokeExtent hold = MakeHoldCommand()->extentOver(5.0);
+  EXPECT_EQ(hold.min, 0.0);
+  EXPECT_EQ(hold.max, 0.0);
+}
+
+}  // namespace
+}  // namespace tiplab
