@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/physical_bounds.h"
 #include "kinematics/excavator_kinematics.h"
 
 namespace tiplab {
@@ -35,6 +36,63 @@ void CheckInertia(const ExcavatorModel& m, const std::string& body, const Inerti
   if (p[2] > (p[0] + p[1]) * (1.0 + 1e-9)) {
     Fail(m, key, "principal moments " + Num(p[0]) + ", " + Num(p[1]) + ", " + Num(p[2]) +
                      " kg m^2 violate the triangle inequality (no rigid body has them)");
+  }
+}
+
+// The model's scale (common/physical_bounds.h): lengths within 1 km, masses from 1 mg to 1e7 kg,
+// radii of gyration within 1 km. Checked before anything is computed from them.
+void CheckScale(const ExcavatorModel& m) {
+  const auto length = [&](const std::string& key, double v) {
+    if (!(std::abs(v) <= kMaxGeometry)) {
+      Fail(m, key, "length or position " + Num(v) + " m outside [-" + Num(kMaxGeometry) + ", " +
+                       Num(kMaxGeometry) + "] m (the model's geometry must lie within 1 km)");
+    }
+  };
+  const MechanismPins& p = m.pins;
+  const std::vector<std::pair<const char*, PlanePoint>> pins = {
+      {"boom_foot", p.boom_foot},       {"boom_cylinder_base", p.boom_cylinder_base},
+      {"boom_cylinder_rod", p.boom_cylinder_rod}, {"arm_cylinder_base", p.arm_cylinder_base},
+      {"arm_pivot", p.arm_pivot},       {"arm_cylinder_rod", p.arm_cylinder_rod},
+      {"bucket_cylinder_base", p.bucket_cylinder_base}, {"rocker_pivot", p.rocker_pivot},
+      {"bucket_pivot", p.bucket_pivot}, {"rocker_link", p.rocker_link},
+      {"link_bucket", p.link_bucket},   {"bucket_tip", p.bucket_tip}};
+  for (const auto& [name, pt] : pins) {
+    length(std::string("mechanism.pins.") + name, pt.x());
+    length(std::string("mechanism.pins.") + name, pt.y());
+  }
+  length("mechanism.plane_y", m.mechanism_y);
+  length("undercarriage.track_length", m.undercarriage.track_length);
+  length("undercarriage.shoe_width", m.undercarriage.shoe_width);
+  length("undercarriage.gauge", m.undercarriage.gauge);
+  length("swing.axis_x", m.swing.axis_x);
+  length("swing.bearing_height", m.swing.bearing_height);
+  for (int i = 0; i < kNumCylinders; ++i) {
+    const std::string base = std::string("cylinders.") + CylinderName(static_cast<CylinderId>(i));
+    const CylinderParams& c = m.cylinders[i];
+    length(base + ".bore", c.bore);
+    length(base + ".rod_diameter", c.rod_diameter);
+    length(base + ".length_min", c.length_min);
+    length(base + ".length_max", c.length_max);
+  }
+  const std::vector<std::pair<std::string, const Inertial*>> bodies = {
+      {"undercarriage.body", &m.undercarriage.inertial}, {"bodies.upper_structure", &m.upper_structure},
+      {"bodies.boom", &m.boom}, {"bodies.arm", &m.arm}, {"bodies.bucket", &m.bucket},
+      {"bodies.rocker", &m.rocker}, {"bodies.link", &m.link}};
+  for (const auto& [key, b] : bodies) {
+    if (!(b->mass >= kMinBodyMass && b->mass <= kMaxBodyMass)) {
+      Fail(m, key + ".mass", "mass " + Num(b->mass) + " kg outside [" + Num(kMinBodyMass) +
+                                 ", " + Num(kMaxBodyMass) + "] kg");
+    }
+    for (int k = 0; k < 3; ++k) length(key + ".com", b->com[k]);
+    // Radius of gyration sqrt(I / m) of the largest moment: the body's size.
+    const double largest = b->inertia_com.cwiseAbs().maxCoeff();
+    const double gyration = std::sqrt(largest / b->mass);
+    if (!(gyration <= kMaxGeometry)) {
+      const std::string ikey = m.locations.count(key + ".inertia") ? key + ".inertia"
+                                                                   : key + ".inertia_box";
+      Fail(m, ikey, "radius of gyration sqrt(I / m) = " + Num(gyration) + " m outside [0, " +
+                        Num(kMaxGeometry) + "] m (the body must fit within 1 km)");
+    }
   }
 }
 
@@ -156,6 +214,7 @@ void CheckMassMomentsFinite(const ExcavatorModel& m, const ExcavatorKinematics& 
 }  // namespace
 
 void ValidateModel(const ExcavatorModel& m) {
+  CheckScale(m);
   CheckInertia(m, "undercarriage.body", m.undercarriage.inertial);
   CheckInertia(m, "bodies.upper_structure", m.upper_structure);
   CheckInertia(m, "bodies.boom", m.boom);

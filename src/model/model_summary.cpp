@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "kinematics/excavator_kinematics.h"
@@ -40,8 +41,28 @@ std::string SummariseModel(const ExcavatorModel& m) {
   const double hy = 0.5 * (m.undercarriage.gauge + m.undercarriage.shoe_width);
   out += fmt::format("  support polygon (U)   x {:+.4f}..{:+.4f} m, y {:+.4f}..{:+.4f} m\n", -hx, hx,
                      -hy, hy);
-  out += fmt::format("  static margin         {:.4f} m (CoG to nearest edge)\n",
-                     std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())}));
+  const double margin = std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())});
+  out += fmt::format("  static margin         {:.4f} m (CoG to nearest edge{})\n", margin,
+                     margin < 0 ? "; NEGATIVE: outside the support polygon" : "");
+  return out;
+}
+
+std::vector<std::string> ModelWarnings(const ExcavatorModel& m) {
+  std::vector<std::string> out;
+  const ExcavatorKinematics kin(m);
+  const auto ref = kin.completeLinkage(MechanismState{});
+  if (!ref.ok()) return out;
+  const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
+  const double hx = 0.5 * m.undercarriage.track_length;
+  const double hy = 0.5 * (m.undercarriage.gauge + m.undercarriage.shoe_width);
+  const double margin = std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())});
+  if (margin < 0) {
+    out.push_back(fmt::format(
+        "{}: the centre of mass at the reference pose, ({:.4f}, {:.4f}) m in U, lies {:.4f} m "
+        "outside the support polygon (x {:+.4f}..{:+.4f} m, y {:+.4f}..{:+.4f} m): the machine "
+        "tips over unless the posture or the payload moves it back",
+        m.source_file, cog.x(), cog.y(), -margin, -hx, hx, -hy, hy));
+  }
   return out;
 }
 

@@ -166,10 +166,36 @@ TEST(ModelLoader, RejectsOverflowingNumber) {
 }
 
 TEST(ModelLoader, RejectsAFiniteMassCentreWhoseMassMomentOverflows) {
-  // 1e308 is finite, but 9.11 kg x 1e308 m is not: the centre of mass would be Inf.
+  // 1e308 is finite, but 9.11 kg x 1e308 m is not: the centre of mass would be Inf. The scale
+  // check (geometry within 1 km) sees it first.
   const int line = FindLine(PaperText(), {"undercarriage:", "  body:", "    com:"});
   const std::string text = ReplaceInLine(PaperText(), line, "[0.021,", "[1e308,");
-  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.body.com", "mass times mass-centre .*overflows.*"));
+  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.body.com",
+                                "length or position 1e\\+308 m outside \\[-1000, 1000\\] m.*"));
+}
+
+// Values a double holds but the model's scale does not (issue 13, item 4): each names the
+// derived quantity and its range.
+TEST(ModelLoader, RejectsValuesFarOutsideTheModelsScale) {
+  struct Case {
+    std::vector<std::string> path;
+    std::string from, to, key, message;
+  };
+  const std::vector<Case> cases = {
+      {{"undercarriage:", "  gauge:"}, "0.160", "1e6", "undercarriage.gauge",
+       "length or position 1e\\+06 m outside \\[-1000, 1000\\] m.*"},
+      {{"mechanism:", "  plane_y:"}, "0.0", "1e300", "mechanism.plane_y", "length or position 1e\\+300 m.*"},
+      {{"swing:", "  axis_x:"}, "0.0", "1e300", "swing.axis_x", "length or position 1e\\+300 m.*"},
+      {{"bodies:", "  boom:", "    mass:"}, "7.07", "1e300", "bodies.boom.mass",
+       "mass 1e\\+300 kg outside \\[1e-06, 1e\\+07\\] kg"},
+      {{"bodies:", "  boom:", "    mass:"}, "7.07", "1e-300", "bodies.boom.mass",
+       "mass 1e-300 kg outside \\[1e-06, 1e\\+07\\] kg"},
+  };
+  for (const Case& c : cases) {
+    const int line = FindLine(PaperText(), c.path);
+    const std::string text = ReplaceInLine(PaperText(), line, c.from, c.to);
+    EXPECT_THAT(ErrorOf(text), At(line, c.key, c.message)) << c.key << " = " << c.to;
+  }
 }
 
 TEST(ModelLoader, RejectsZeroMass) {
