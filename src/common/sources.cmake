@@ -1,4 +1,6 @@
 target_sources(tiplab PRIVATE
+  common/files.cpp
   common/input_error.cpp
+  common/interrupt.cpp
   common/yaml_reader.cpp
 )

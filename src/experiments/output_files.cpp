@@ -11,19 +11,63 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "common/input_error.h"
+
 
 
 namespace tiplab {
 
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+namespace fs = std::filesystem;
+
+bool ClaimFolder(const std::string& dir, const std::string& marker, const std::string& hash,
+                 const std::string& marker_text, const std::string& command) {
+  if (dir.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw InputError(SourceLocation{dir, 0, 0}, "--out", "exists and is not a folder");
   }
-  std::filesystem::rename(tmp, path);
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(SourceLocation{dir, 0, 0}, "--out", "cannot create: " + ec.message());
+  const std::string path = dir + "/" + marker;
+  const auto check_marker = [&]() {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(ReadWholeFile(path));
+    } catch (const std::exception& ex) {
+      throw InputError(SourceLocation{path, 0, 0}, "",
+                       std::string("unreadable (") + ex.what() +
+                           "); not a folder of tiplab " + command + "? Choose another --out");
+    }
+    const auto h = old.find("hash");
+    if (!old.is_object() || h == old.end() || !h->is_string()) {
+      throw InputError(SourceLocation{path, 0, 0}, "hash",
+                       "missing; not a folder of tiplab " + command + "? Choose another --out");
+    }
+    if (h->get<std::string>() != hash) {
+      const auto n = old.find("name");
+      const std::string name = n != old.end() && n->is_string() ? n->get<std::string>() : "?";
+      throw InputError(SourceLocation{path, 0, 0}, "",
+                       "this folder holds the results of another " +
+                           std::string(command == "simulate" ? "simulation" : "experiment") +
+                           " ('" + name + "', " + h->get<std::string>() +
+                           "); choose another --out, or delete the folder to start anew");
+    }
+  };
+  if (fs::exists(path, ec)) {
+    check_marker();
+    return false;
+  }
+  // No marker: the folder must be empty (temporaries of an interrupted write aside).
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string n = entry.path().filename().string();
+    if (n.size() > 4 && n[0] == '.' && n.compare(n.size() - 4, 4, ".tmp") == 0) continue;
+    throw InputError(SourceLocation{dir, 0, 0}, "--out",
+                     "holds files that tiplab " + command + " did not make (such as '" + n +
+                         "', and no " + marker + "); choose another --out or an empty folder");
+  }
+  if (CreateFileAtomically(path, marker_text)) return true;
+  check_marker();  // another process made it meanwhile
+  return false;
 }
 
 std::string HashText(const std::string& text) {
@@ -35,14 +79,17 @@ std::string HashText(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-void WriteProvenance(const ExperimentSpec& e, const std::string& out) {
+std::string ExperimentJson(const ExperimentSpec& e) {
   nlohmann::ordered_json id;
   id["name"] = e.name;
   id["hash"] = HashText(e.canonical);
   id["experiment_file"] = e.file;
   id["cases"] = e.caseCount();
   id["paper_claims"] = e.paper_claims;
-  WriteFileAtomically(out + "/experiment.json", id.dump(2) + "\n");
+  return id.dump(2) + "\n";
+}
+
+void WriteProvenance(const ExperimentSpec& e, const std::string& out) {
   WriteFileAtomically(out + "/experiment.resolved.txt", e.canonical + "\n");
   const auto dump = [](const YAML::Node& n) {
     YAML::Emitter em;

@@ -192,29 +192,18 @@ bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
   return truth->ok;
 }
 
+// The folder is this experiment's (experiment.json with its hash) or new; anything else is
+// refused before a file is written. Two runs of one experiment may share it: every file is
+// written atomically under a name of its own.
 void PrepareOutputDir(const ExperimentSpec& e, const std::string& out) {
-  fs::create_directories(out + "/cases");
-  fs::create_directories(out + "/series");
-  fs::create_directories(out + "/truth");
-  const std::string id_file = out + "/experiment.json";
-  const std::string hash = ExperimentHash(e);
-  if (fs::exists(id_file)) {
-    std::ifstream in(id_file);
-    Json old;
-    try {
-      in >> old;
-    } catch (const std::exception&) {
-      throw InputError(SourceLocation{id_file, 0, 0}, "", "unreadable; not a tiplab results folder?");
-    }
-    if (old.value("hash", "") != hash) {
-      throw InputError(SourceLocation{id_file, 0, 0}, "",
-                       "this folder holds the results of another experiment ('" +
-                           old.value("name", "?") + "', " + old.value("hash", "?") +
-                           "); choose another --out, or delete the folder to start anew");
-    }
-    return;
+  const bool created = ClaimFolder(out, "experiment.json", ExperimentHash(e), ExperimentJson(e), "run");
+  for (const char* sub : {"/cases", "/series", "/truth"}) fs::create_directories(out + sub);
+  bool complete = true;
+  for (const char* f : {"/experiment.resolved.txt", "/model.yaml", "/estimator_model.yaml",
+                        "/provenance.json"}) {
+    complete = complete && fs::exists(out + f);
   }
-  WriteProvenance(e, out);
+  if (created || !complete) WriteProvenance(e, out);
 }
 
 }  // namespace
