@@ -13,6 +13,7 @@
 
 #include "common/build_info.h"
 #include "common/input_error.h"
+#include "experiments/case_file.h"
 #include "experiments/claims.h"
 #include "experiments/output_files.h"
 #include "experiments/summary_table.h"
@@ -23,29 +24,18 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-Json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "", "cannot open");
-  Json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw InputError(SourceLocation{path, 0, 0}, "", std::string("not valid JSON: ") + e.what());
-  }
-  return j;
-}
-
-std::vector<Json> ReadCases(const std::string& dir) {
+// The case files of a folder in case order, each validated (case_file.h).
+std::vector<Json> ReadCases(const std::string& dir, std::size_t expected_cases) {
   std::vector<std::string> names;
   if (fs::exists(dir + "/cases")) {
     for (const auto& entry : fs::directory_iterator(dir + "/cases")) {
       const std::string n = entry.path().filename().string();
-      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) names.push_back(n);
+      if (n.size() > 5 && n[0] != '.' && n.compare(n.size() - 5, 5, ".json") == 0) names.push_back(n);
     }
   }
   std::sort(names.begin(), names.end());  // zero-padded indices: name order is case order
   std::vector<Json> out;
-  for (const auto& n : names) out.push_back(ReadJson(dir + "/cases/" + n));
+  for (const auto& n : names) out.push_back(ReadCaseFile(dir + "/cases/" + n, expected_cases));
   return out;
 }
 
@@ -86,9 +76,10 @@ std::string MetricsCsv(const std::vector<Json>& cases) {
 
 ReportSummary WriteReport(const std::string& dir, const ReportOptions& opts) {
   ReportSummary sum;
-  const Json exp = ReadJson(dir + "/experiment.json");
+  if (dir.empty()) throw InputError(SourceLocation{}, "dir", "must not be empty");
+  const Json exp = ReadExperimentJson(dir + "/experiment.json");
   sum.cases_expected = exp["cases"].get<std::size_t>();
-  const std::vector<Json> cases = ReadCases(dir);
+  const std::vector<Json> cases = ReadCases(dir, sum.cases_expected);
   sum.cases_present = cases.size();
   for (const Json& c : cases) {
     if (!c["simulation_ok"].get<bool>()) ++sum.cases_failed;
@@ -127,38 +118,73 @@ ReportSummary WriteReport(const std::string& dir, const ReportOptions& opts) {
 ReportSummary MergeResults(const std::vector<std::string>& dirs, const std::string& out,
                            const ReportOptions& opts) {
   if (dirs.empty()) throw InputError("merge: no shard folders given");
-  const Json first = ReadJson(dirs.front() + "/experiment.json");
+  if (out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
+  // Everything is checked before anything is written: a refused merge leaves --out as it was.
+  const Json first = ReadExperimentJson(dirs.front() + "/experiment.json");
   const std::string hash = first["hash"].get<std::string>();
-  fs::create_directories(out + "/cases");
-  fs::create_directories(out + "/series");
-  fs::create_directories(out + "/truth");
-  if (fs::exists(out + "/experiment.json")) {
-    const Json o = ReadJson(out + "/experiment.json");
-    if (o["hash"].get<std::string>() != hash) {
-      throw InputError(SourceLocation{out + "/experiment.json", 0, 0}, "",
-                       "this folder holds the results of another experiment");
-    }
-  }
+  const std::size_t expected = first["cases"].get<std::size_t>();
   for (const std::string& d : dirs) {
-    const Json j = ReadJson(d + "/experiment.json");
+    const Json j = ReadExperimentJson(d + "/experiment.json");
     if (j["hash"].get<std::string>() != hash) {
       throw InputError(SourceLocation{d + "/experiment.json", 0, 0}, "",
                        "shard of another experiment (" + j["hash"].get<std::string>() +
                            ", expected " + hash + ")");
     }
-    if (fs::equivalent(d, out)) continue;
-    for (const char* f : {"experiment.json", "experiment.resolved.txt", "model.yaml",
-                          "estimator_model.yaml", "provenance.json"}) {
-      if (fs::exists(d + "/" + f) && !fs::exists(out + "/" + f)) fs::copy_file(d + "/" + f, out + "/" + f);
+  }
+  const bool out_exists = fs::exists(out + "/experiment.json");
+  if (out_exists) {
+    const Json o = ReadExperimentJson(out + "/experiment.json");
+    if (o["hash"].get<std::string>() != hash) {
+      throw InputError(SourceLocation{out + "/experiment.json", 0, 0}, "",
+                       "this folder holds the results of another experiment ('" +
+                           o["name"].get<std::string>() + "', " + o["hash"].get<std::string>() +
+                           ")");
     }
+  }
+  // Every result file by its place in the folder; the same file from two shards (or already in
+  // --out) must hold the same bytes.
+  std::map<std::string, std::string> sources;  // "cases/case_000001.json" -> source path
+  const auto is_temporary = [](const std::string& n) {
+    return n.empty() || n[0] == '.' || (n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0);
+  };
+  for (const std::string& d : dirs) {
+    if (fs::exists(out) && fs::equivalent(d, out)) continue;
     for (const char* sub : {"cases", "series", "truth"}) {
       if (!fs::exists(d + "/" + sub)) continue;
       for (const auto& e : fs::directory_iterator(d + "/" + sub)) {
         const std::string name = e.path().filename().string();
-        if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0) continue;
-        fs::copy_file(e.path(), out + "/" + sub + "/" + name, fs::copy_options::skip_existing);
+        if (is_temporary(name)) continue;
+        const std::string rel = std::string(sub) + "/" + name;
+        const std::string src = e.path().string();
+        if (std::string(sub) == "cases") (void)ReadCaseFile(src, expected);
+        for (const std::string& other : {sources.count(rel) ? sources[rel] : std::string(),
+                                         out + "/" + rel}) {
+          if (other.empty() || !fs::exists(other)) continue;
+          if (ReadWholeFile(other) != ReadWholeFile(src)) {
+            throw InputError(SourceLocation{src, 0, 0}, "",
+                             "differs from " + other +
+                                 " (the same case or truth with other bytes: shards of "
+                                 "different builds or inputs?); nothing was merged");
+          }
+        }
+        sources.emplace(rel, src);
       }
     }
+  }
+  ClaimFolder(out, "experiment.json", hash, ReadWholeFile(dirs.front() + "/experiment.json"),
+              "merge");
+  for (const char* sub : {"cases", "series", "truth"}) fs::create_directories(out + "/" + sub);
+  for (const std::string& d : dirs) {
+    if (fs::equivalent(d, out)) continue;
+    for (const char* f : {"experiment.resolved.txt", "model.yaml", "estimator_model.yaml",
+                          "provenance.json"}) {
+      if (fs::exists(d + "/" + f) && !fs::exists(out + "/" + f)) {
+        WriteFileAtomically(out + "/" + f, ReadWholeFile(d + "/" + f));
+      }
+    }
+  }
+  for (const auto& [rel, src] : sources) {
+    if (!fs::exists(out + "/" + rel)) WriteFileAtomically(out + "/" + rel, ReadWholeFile(src));
   }
   return WriteReport(out, opts);
 }

@@ -1,5 +1,6 @@
 target_sources(tiplab PRIVATE
   experiments/case_inputs.cpp
+  experiments/case_file.cpp
   experiments/claims.cpp
   experiments/experiment.cpp
   experiments/metrics.cpp
