@@ -15,6 +15,7 @@ InputError::InputError(const SourceLocation& where, const std::string& key,
                        const std::string& message)
     : std::runtime_error(FormatLocation(where) + ": " + (key.empty() ? "" : key + ": ") + message),
       where_(where),
-      key_(key) {}
+      key_(key),
+      message_(message) {}
 
 }  // namespace tiplab

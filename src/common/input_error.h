@@ -18,14 +18,17 @@ struct SourceLocation {
 class InputError : public std::runtime_error {
  public:
   InputError(const SourceLocation& where, const std::string& key, const std::string& message);
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  explicit InputError(const std::string& message)
+      : std::runtime_error(message), message_(message) {}
 
   const SourceLocation& where() const { return where_; }
   const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }  // without place and key
 
  private:
   SourceLocation where_;
   std::string key_;
+  std::string message_;
 };
 
 std::string FormatLocation(const SourceLocation& where);

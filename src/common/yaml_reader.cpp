@@ -1,8 +1,12 @@
 #include "common/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -231,18 +235,33 @@ YamlValue ParseYamlString(const std::string& text, const std::string& name) {
   try {
     YAML::Node root = YAML::Load(text);
     return YamlValue(root, file, "");
+  } catch (const YAML::DeepRecursion& e) {
+    SourceLocation where{name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                         e.mark.column >= 0 ? e.mark.column + 1 : 0};
+    throw InputError(where, "", "YAML nested too deeply (no input of tiplab nests more than a "
+                                "few levels)");
   } catch (const YAML::ParserException& e) {
     SourceLocation where{name, e.mark.line >= 0 ? e.mark.line + 1 : 0,
                          e.mark.column >= 0 ? e.mark.column + 1 : 0};
     throw InputError(where, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(SourceLocation{name, 0, 0}, "", std::string("YAML error: ") + e.msg);
   }
 }
 
 YamlValue LoadYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(SourceLocation{path, 0, 0}, "", "is a folder, not a YAML file");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "", "cannot open file");
+  if (!in) {
+    throw InputError(SourceLocation{path, 0, 0}, "",
+                     std::string("cannot open file (") + std::strerror(errno) + ")");
+  }
   std::ostringstream text;
   text << in.rdbuf();
+  if (in.bad()) throw InputError(SourceLocation{path, 0, 0}, "", "cannot read file");
   return ParseYamlString(text.str(), path);
 }
 

@@ -1,31 +1,121 @@
 #include "experiments/case_inputs.h"
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 #include "estimation/estimator_factory.h"
 #include "estimation/noise.h"
 #include "experiments/yaml_edit.h"
+#include "common/yaml_reader.h"
 #include "model/model_loader.h"
 
 namespace tiplab {
 namespace {
 
-// Applies the sweep settings under `root.` to a copy of `node`.
-YAML::Node Apply(const YAML::Node& node, const SweepPoint& p, const std::string& root,
-                 const std::string& where) {
-  YAML::Node out = YAML::Clone(node);
-  const std::string prefix = root + ".";
-  for (const auto& [path, value] : p.settings) {
-    if (path.compare(0, prefix.size(), prefix) != 0) continue;
+// Where a case's inputs come from: a fresh parse of each text per case (lines and columns
+// kept), and the sweep's values from a fresh parse of the experiment file.
+class CaseSources {
+ public:
+  CaseSources(const ExperimentSpec& e, const CaseId& id)
+      : e_(e), id_(id), point_(e.points.at(static_cast<std::size_t>(id.point))) {
+    tag_ = "case " + std::to_string(id.index) + ": " + point_.label;
+    const YAML::Node exp = ParseYamlString(*e.text, e.file).node();
+    for (const SweepSetting& s : point_.settings) values_.push_back(Walk(exp, s.source));
+    experiment_ = exp;
+  }
+
+  const SweepPoint& point() const { return point_; }
+
+  // The node at `keys` of the experiment file, with the settings under `root.` applied.
+  YAML::Node fromExperiment(const YamlKeys& keys, const std::string& root) const {
+    return apply(Walk(experiment_, keys), root);
+  }
+  // The same, or an empty map where the file has no such node.
+  YAML::Node fromExperimentOrMap(const YamlKeys& keys, const std::string& root) const {
+    YAML::Node n = Walk(experiment_, keys);
+    if (!n || n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+    return apply(n, root);
+  }
+  YAML::Node fromText(const std::string& text, const std::string& file, const YamlKeys& keys,
+                      const std::string& root) const {
+    return apply(FreshNode(text, file, keys), root);
+  }
+
+  // Runs `read`; an input error on a swept value (or inside one) is re-addressed to the value's
+  // place in the experiment file; any other error under a swept root names the case.
+  // `key_of` turns an error's key into the form of a sweep path ("model." before the model's
+  // keys, which have no root).
+  template <class F>
+  auto attributed(const std::string& root, const std::function<std::string(std::string)>& key_of,
+                  F&& read) const -> decltype(read()) {
     try {
-      SetYamlPath(out, path.substr(prefix.size()), value);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(SourceLocation{where, 0, 0}, path, std::string("sweep path: ") + e.what());
+      return read();
+    } catch (const InputError& err) {
+      const std::string key = key_of(err.key());
+      std::string under_root;  // the settings under this root, with their place in the file
+      for (std::size_t i = 0; i < point_.settings.size(); ++i) {
+        const std::string& path = point_.settings[i].path;
+        if (path.compare(0, root.size() + 1, root + ".") != 0) continue;
+        const YAML::Mark mark = values_[i].Mark();
+        under_root += (under_root.empty() ? "" : ", ") + path + " from " +
+                      FormatLocation(SourceLocation{e_.file, mark.line + 1, mark.column + 1});
+        if (key == path || key.compare(0, path.size() + 1, path + ".") == 0 ||
+            key.compare(0, path.size() + 1, path + "[") == 0) {
+          // The node was the experiment file's: its line and column are there.
+          SourceLocation where = err.where();
+          where.file = e_.file;
+          throw InputError(where, key, err.message() + " (as swept, " + tag_ + ")");
+        }
+      }
+      if (under_root.empty()) throw;
+      throw InputError(err.where(), err.key(),
+                       err.message() + " (case " + std::to_string(id_.index) + ", with " +
+                           under_root + ")");
     }
   }
-  return out;
-}
+
+ private:
+  static YAML::Node Walk(YAML::Node node, const YamlKeys& keys) {
+    for (const std::string& k : keys) {
+      YAML::Node next;
+      if (node.IsSequence()) {
+        next = node[std::stoul(k)];
+      } else {
+        for (auto it = node.begin(); it != node.end(); ++it) {
+          if (it->first.Scalar() == k) next = it->second;
+        }
+      }
+      node.reset(next);
+    }
+    return node;
+  }
+
+  YAML::Node apply(YAML::Node node, const std::string& root) const {
+    const std::string prefix = root + ".";
+    for (std::size_t i = 0; i < point_.settings.size(); ++i) {
+      const std::string& path = point_.settings[i].path;
+      if (path.compare(0, prefix.size(), prefix) != 0) continue;
+      try {
+        SetYamlPath(node, path.substr(prefix.size()), values_[i], /*copy=*/false);
+      } catch (const std::invalid_argument& ex) {
+        throw InputError(values_[i].Mark().line >= 0
+                             ? SourceLocation{e_.file, values_[i].Mark().line + 1,
+                                              values_[i].Mark().column + 1}
+                             : SourceLocation{e_.file, 0, 0},
+                         path, std::string("sweep path: ") + ex.what());
+      }
+    }
+    return node;
+  }
+
+  const ExperimentSpec& e_;
+  CaseId id_;
+  SweepPoint point_;
+  std::string tag_;
+  YAML::Node experiment_;
+  std::vector<YAML::Node> values_;  // the settings' values, nodes of experiment_
+};
 
 YamlMap MapOf(const YAML::Node& node, const std::string& name, const std::string& path) {
   return YamlValue(node, std::make_shared<const std::string>(name), path).asMap();
@@ -40,45 +130,68 @@ std::uint64_t CaseSeed(const ExperimentSpec& e, const CaseId& id) {
 CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
   CaseInputs c;
   c.id = id;
-  const SweepPoint& p = e.points[id.point];
-  c.point_label = p.label;
-  const std::string tag = e.file + " (case " + std::to_string(id.index) + ": " + p.label + ")";
-  const auto parse = [&](const YAML::Node& m, const std::string& file) {
-    YAML::Emitter out;
-    out << m;
-    return ParseModel(out.c_str(), p.settings.empty() ? file : file + " as swept in " + tag);
-  };
-  const YAML::Node model = Apply(e.model, p, "model", tag);
-  c.model = parse(model, e.model_file);
-  c.estimator_model =
-      parse(Apply(e.estimator_model, p, "estimator_model", tag), e.estimator_model_file);
-  const YAML::Node scen = Apply(e.scenarios[id.scenario], p, "scenario", tag);
-  c.scenario = ReadScenario(MapOf(scen, e.scenario_sources[id.scenario], "scenario"), c.model);
-  const YAML::Node sens = Apply(e.sensors, p, "sensors", tag);
-  c.sensors = ReadSensorConfig(MapOf(sens, e.file, "sensors"));
+  const CaseSources src(e, id);
+  c.point_label = src.point().label;
+  const YAML::Node model = src.fromText(*e.model_text, e.model_file, {}, "model");
+  const auto same = [](std::string k) { return k; };
+  c.model = src.attributed("model", [](std::string k) { return "model." + k; }, [&] {
+    return ReadModelNode(YamlValue(model, std::make_shared<const std::string>(e.model_file), ""));
+  });
+  const YAML::Node est_model =
+      src.fromText(*e.estimator_model_text, e.estimator_model_file, {}, "estimator_model");
+  c.estimator_model = src.attributed(
+      "estimator_model", [](std::string k) { return "estimator_model." + k; }, [&] {
+    return ReadModelNode(
+        YamlValue(est_model, std::make_shared<const std::string>(e.estimator_model_file), ""));
+  });
+  const std::size_t si = static_cast<std::size_t>(id.scenario);
+  const YAML::Node scen = src.fromText(*e.scenario_texts[si], e.scenario_sources[si],
+                                       e.scenario_keys[si], "scenario");
+  c.scenario = src.attributed("scenario", same, [&] {
+    return ReadScenario(MapOf(scen, e.scenario_sources[si], "scenario"), c.model);
+  });
+  const YAML::Node sens = src.fromExperiment({"sensors"}, "sensors");
+  c.sensors = src.attributed("sensors", same, [&] {
+    return ReadSensorConfig(MapOf(sens, e.file, "sensors"));
+  });
   try {
     TruthStride(c.scenario.output_rate, c.sensors);
   } catch (const std::invalid_argument& ex) {
-    throw InputError(SourceLocation{e.file, 0, 0}, "sensors.sample_rate", ex.what());
+    const YAML::Node rate = sens["sample_rate"];
+    throw InputError(SourceLocation{e.file, rate.Mark().line + 1, rate.Mark().column + 1},
+                     "sensors.sample_rate", ex.what());
   }
-  const YAML::Node met = Apply(e.metrics, p, "metrics", tag);
-  const YamlMap mm = MapOf(met, e.file, "metrics");
-  c.metrics.event_margin = mm.getInRange("event_margin", 0.0, 1.0);
-  c.metrics.warning_horizon = mm.getPositive("warning_horizon");
-  mm.finish();
-  for (const EstimatorSpec& es : e.estimators) {
-    const YAML::Node params = Apply(es.params, p, "estimators." + es.label, tag);
+  const YAML::Node met = src.fromExperiment({"metrics"}, "metrics");
+  src.attributed("metrics", same, [&] {
+    const YamlMap mm = MapOf(met, e.file, "metrics");
+    c.metrics.event_margin = mm.getInRange("event_margin", 0.0, 1.0);
+    c.metrics.warning_horizon = mm.getPositive("warning_horizon");
+    mm.finish();
+    return 0;
+  });
+  for (std::size_t k = 0; k < e.estimators.size(); ++k) {
+    const EstimatorSpec& es = e.estimators[k];
+    const std::string root = "estimators." + es.label;
     const auto& names = EstimatorNames();
     if (std::find(names.begin(), names.end(), es.name) == names.end()) {
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw InputError(SourceLocation{e.file, 0, 0}, "estimators." + es.label + ".name",
-                       "unknown estimator '" + es.name + "' (known: " + known + ")");
+      const YAML::Node name = src.fromExperiment({"estimators", std::to_string(k), "name"}, "-");
+      throw InputError(SourceLocation{e.file, name.Mark().line + 1, name.Mark().column + 1},
+                       root + ".name", "unknown estimator '" + es.name + "' (known: " + known + ")");
     }
+    const YAML::Node params = src.fromExperimentOrMap({"estimators", std::to_string(k), "params"}, root);
     ResolvedEstimator r;
     r.label = es.label;
     r.name = es.name;
-    r.params = ReadEstimatorParams(MapOf(params, e.file, "estimators." + es.label + ".params"));
+    // Sweep paths name estimators.<label>.<param>; the reader's keys ...<label>.params.<param>.
+    const std::string with = root + ".params";
+    r.params = src.attributed(
+        root,
+        [&](std::string key) {
+          return key.compare(0, with.size(), with) == 0 ? root + key.substr(with.size()) : key;
+        },
+        [&] { return ReadEstimatorParams(MapOf(params, e.file, with)); });
     // The sensors' sample period is the estimators' sample period.
     r.params.sample_period = 1.0 / c.sensors.sample_rate;
     c.estimators.push_back(r);

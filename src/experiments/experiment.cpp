@@ -1,10 +1,13 @@
 #include "experiments/experiment.h"
 
+#include <algorithm>
+#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "common/yaml_reader.h"
 #include "experiments/case_inputs.h"
+#include "experiments/output_files.h"
 #include "experiments/yaml_edit.h"
 
 namespace tiplab {
@@ -41,7 +44,83 @@ void CheckSweepPath(const YamlValue& where, const std::string& path) {
   }
 }
 
+// The text of a file, for parsing it afresh per case; an InputError if it cannot be read (at
+// `ref`, the key that names the file, when given).
+std::shared_ptr<const std::string> ReadText(const std::string& path,
+                                            const YamlValue* ref = nullptr) {
+  try {
+    (void)LoadYamlFile(path);  // the same errors as every loader (missing, a folder, ...)
+  } catch (const InputError& e) {
+    if (!ref || e.where().line > 0) throw;
+    ref->fail(path + ": " + e.message());
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::make_shared<const std::string>(text.str());
+}
+
 }  // namespace
+
+Sweep Sweep::Base() {
+  Sweep s;
+  s.list_.push_back(SweepPoint{{}, "base"});
+  return s;
+}
+
+Sweep Sweep::Product(std::vector<Axis> axes) {
+  Sweep s;
+  s.axes_ = std::move(axes);
+  return s;
+}
+
+Sweep Sweep::List(std::vector<SweepPoint> points) {
+  Sweep s;
+  s.list_ = std::move(points);
+  return s;
+}
+
+std::size_t Sweep::size() const {
+  if (axes_.empty()) return list_.size();
+  std::size_t n = 1;
+  for (const Axis& a : axes_) n *= a.values.size();
+  return n;
+}
+
+SweepPoint Sweep::at(std::size_t index) const {
+  if (axes_.empty()) return list_.at(index);
+  // Mixed radix, the last axis fastest (the order of the nested loops this replaced).
+  std::vector<std::size_t> digit(axes_.size());
+  for (std::size_t a = axes_.size(); a-- > 0;) {
+    digit[a] = index % axes_[a].values.size();
+    index /= axes_[a].values.size();
+  }
+  SweepPoint p;
+  for (std::size_t a = 0; a < axes_.size(); ++a) {
+    const Axis& ax = axes_[a];
+    YamlKeys src = ax.source;
+    src.push_back(std::to_string(digit[a]));
+    p.settings.push_back(SweepSetting{ax.path, ax.values[digit[a]], src});
+    p.label += (p.label.empty() ? "" : ", ") + ax.path + "=" + ax.labels[digit[a]];
+  }
+  return p;
+}
+
+YAML::Node FreshNode(const std::string& text, const std::string& file, const YamlKeys& keys) {
+  YAML::Node node = ParseYamlString(text, file).node();
+  for (const std::string& k : keys) {
+    YAML::Node next;
+    if (node.IsSequence()) {
+      next = node[std::stoul(k)];
+    } else {
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.Scalar() == k) next = it->second;
+      }
+    }
+    node.reset(next);
+  }
+  return node;
+}
 
 CaseId CaseOf(const ExperimentSpec& e, std::size_t index) {
   CaseId id;
@@ -57,20 +136,24 @@ ExperimentSpec LoadExperiment(const std::string& path) {
   ExperimentSpec e;
   e.file = path;
   const std::string dir = DirOf(path);
-  const YamlValue root = LoadYamlFile(path);
+  e.text = ReadText(path);
+  const YamlValue root = ParseYamlString(*e.text, path);
   const YamlMap top = root.asMap();
   if (top.getChoice("kind", {"experiment"}) != "experiment") top.fail("not an experiment file");
   e.name = top.getString("name");
   e.description = top.getString("description");
   const YamlValue model_v = top.get("model");
   e.model_file = Resolve(dir, model_v.asString());
-  e.model = LoadYamlFile(e.model_file).node();
+  e.model_text = ReadText(e.model_file, &model_v);
+  e.model = ParseYamlString(*e.model_text, e.model_file).node();
   if (const auto em = top.find("estimator_model")) {
     e.estimator_model_file = Resolve(dir, em->asString());
+    e.estimator_model_text = ReadText(e.estimator_model_file, &*em);
   } else {
     e.estimator_model_file = e.model_file;
+    e.estimator_model_text = e.model_text;
   }
-  e.estimator_model = LoadYamlFile(e.estimator_model_file).node();
+  e.estimator_model = ParseYamlString(*e.estimator_model_text, e.estimator_model_file).node();
 
   const YamlSeq scenarios = top.getSeq("scenarios");
   if (scenarios.size() == 0) scenarios.fail("needs at least one scenario");
@@ -79,14 +162,20 @@ ExperimentSpec LoadExperiment(const std::string& path) {
     if (s.has("file")) {
       const std::string f = Resolve(dir, s.getString("file"));
       s.finish();
-      const YamlMap sf = LoadYamlFile(f).asMap();
+      const YamlValue fv = s.get("file");
+      auto text = ReadText(f, &fv);
+      const YamlMap sf = ParseYamlString(*text, f).asMap();
       if (sf.getChoice("kind", {"scenario"}) != "scenario") sf.fail("not a scenario file");
       e.scenarios.push_back(YAML::Clone(sf.getMap("scenario").value().node()));
       sf.finish();
       e.scenario_sources.push_back(f);
+      e.scenario_texts.push_back(text);
+      e.scenario_keys.push_back({"scenario"});
     } else {
       e.scenarios.push_back(YAML::Clone(s.value().node()));
-      e.scenario_sources.push_back(path + " scenarios[" + std::to_string(i) + "]");
+      e.scenario_sources.push_back(path);
+      e.scenario_texts.push_back(e.text);
+      e.scenario_keys.push_back({"scenarios", std::to_string(i)});
     }
   }
   e.sensors = YAML::Clone(top.getMap("sensors").value().node());
@@ -120,67 +209,107 @@ ExperimentSpec LoadExperiment(const std::string& path) {
   e.paper_claims = out.getBool("paper_claims");
   out.finish();
 
-  // Sweep: a cross product of axes, or an explicit list of cases.
-  e.points.push_back(SweepPoint{{}, "base"});
+  // Sweep: a cross product of axes, or an explicit list of cases. The case count is checked as
+  // a product before anything is listed (in long double: a product of many axes can overflow).
+  const auto too_many = [&](const YamlMap& sm, long double points, std::size_t max_cases) {
+    const long double cases = points * scenarios.size() * e.seed_count;
+    if (cases > static_cast<long double>(max_cases)) {
+      std::ostringstream os;
+      os << "the sweep has " << static_cast<double>(points) << " points x " << scenarios.size()
+         << " scenarios x " << e.seed_count << " seeds = " << static_cast<double>(cases)
+         << " cases, more than max_cases = " << max_cases
+         << (max_cases < kMaxCasesLimit ? "; raise max_cases if that is meant" : "");
+      sm.fail(os.str());
+    }
+  };
   if (const auto sw = top.find("sweep")) {
     const YamlMap sm = sw->asMap();
     const std::string mode = sm.getChoice("mode", {"product", "list"});
     const std::size_t max_cases =
-        sm.has("max_cases") ? static_cast<std::size_t>(sm.getIntInRange("max_cases", 1, 100000000))
-                            : kDefaultMaxCases;
-    std::vector<SweepPoint> points;
+        sm.has("max_cases")
+            ? static_cast<std::size_t>(sm.getIntInRange("max_cases", 1, kMaxCasesLimit))
+            : kDefaultMaxCases;
     if (mode == "product") {
-      points.push_back(SweepPoint{{}, ""});
       const YamlSeq axes = sm.getSeq("axes");
       if (axes.size() == 0) axes.fail("a product sweep needs at least one axis");
+      std::vector<Sweep::Axis> list;
+      long double points = 1;
       for (std::size_t a = 0; a < axes.size(); ++a) {
         const YamlMap ax = axes.at(a).asMap();
-        const std::string p = ax.getString("path");
-        CheckSweepPath(ax.get("path"), p);
+        Sweep::Axis axis;
+        axis.path = ax.getString("path");
+        CheckSweepPath(ax.get("path"), axis.path);
         const YamlSeq values = ax.getSeq("values");
         if (values.size() == 0) values.fail("a sweep axis needs at least one value");
         ax.finish();
-        if (points.size() * values.size() * scenarios.size() * e.seed_count > max_cases) {
-          sm.fail("the sweep has more than max_cases = " + std::to_string(max_cases) +
-                  " cases; raise max_cases if that is meant");
+        for (std::size_t v = 0; v < values.size(); ++v) {
+          axis.values.push_back(YAML::Clone(values.at(v).node()));
+          axis.labels.push_back(LabelText(values.at(v).node()));
         }
-        std::vector<SweepPoint> next;
-        for (const SweepPoint& sp : points) {
-          for (std::size_t v = 0; v < values.size(); ++v) {
-            SweepPoint n = sp;
-            n.settings.emplace_back(p, YAML::Clone(values.at(v).node()));
-            n.label += (n.label.empty() ? "" : ", ") + p + "=" + LabelText(values.at(v).node());
-            next.push_back(n);
-          }
-        }
-        points = std::move(next);
+        axis.source = {"sweep", "axes", std::to_string(a), "values"};
+        points *= values.size();
+        too_many(sm, points, max_cases);
+        list.push_back(std::move(axis));
       }
+      e.points = Sweep::Product(std::move(list));
     } else {
       const YamlSeq cases = sm.getSeq("cases");
       if (cases.size() == 0) cases.fail("a list sweep needs at least one case");
-      if (cases.size() * scenarios.size() * e.seed_count > max_cases) {
-        sm.fail("the sweep has more than max_cases = " + std::to_string(max_cases) + " cases");
-      }
+      too_many(sm, cases.size(), max_cases);
+      std::vector<SweepPoint> points;
       for (std::size_t c = 0; c < cases.size(); ++c) {
         const YamlMap cm = cases.at(c).asMap();
         SweepPoint sp;
         for (const std::string& k : cm.keys()) {
           CheckSweepPath(cm.get(k), k);
-          sp.settings.emplace_back(k, YAML::Clone(cm.get(k).node()));
+          sp.settings.push_back(SweepSetting{k, YAML::Clone(cm.get(k).node()),
+                                             {"sweep", "cases", std::to_string(c), k}});
           sp.label += (sp.label.empty() ? "" : ", ") + k + "=" + LabelText(cm.get(k).node());
         }
         cm.finish();
         points.push_back(sp);
       }
+      e.points = Sweep::List(std::move(points));
     }
     sm.finish();
-    e.points = points;
   } else if (scenarios.size() * e.seed_count > kDefaultMaxCases) {
     seeds.fail("more than " + std::to_string(kDefaultMaxCases) + " cases");
   }
   top.finish();
 
-  // Identity of the results: everything that can change a number.
+  // Resolve the cases now, so a bad combination fails before anything runs. Seeds do not change
+  // inputs: one per (scenario, point) suffices. Every pair up to kFullCheckLimit; beyond it,
+  // every value of every axis at least once (point k takes value k mod n_a on axis a).
+  const std::size_t n_points = e.points.size();
+  std::vector<std::size_t> to_check;
+  if (e.scenarios.size() * n_points <= kFullCheckLimit) {
+    for (std::size_t p = 0; p < n_points; ++p) to_check.push_back(p);
+  } else {
+    std::size_t longest = 0;
+    for (const auto& ax : e.points.axes()) longest = std::max(longest, ax.values.size());
+    for (std::size_t k = 0; k < longest; ++k) {
+      std::size_t index = 0;
+      for (const auto& ax : e.points.axes()) index = index * ax.values.size() + k % ax.values.size();
+      to_check.push_back(index);
+    }
+  }
+  std::set<std::string> seen_files;
+  for (std::size_t s = 0; s < e.scenarios.size(); ++s) {
+    for (std::size_t p : to_check) {
+      CaseId id_c;
+      id_c.scenario = static_cast<int>(s);
+      id_c.point = static_cast<int>(p);
+      id_c.index = (s * n_points + p) * static_cast<std::size_t>(e.seed_count);
+      const CaseInputs c = ResolveCase(e, id_c);
+      for (const InputFile& f : c.scenario.input_files) {
+        if (seen_files.insert(f.path).second) e.input_files.emplace_back(f.path, f.content);
+      }
+      ++e.checked_inputs;
+    }
+  }
+
+  // Identity of the results: everything that can change a number, the content of every file
+  // the inputs read included (time series).
   std::ostringstream id;
   id << "name=" << e.name << "\nmodel=" << CanonicalYaml(e.model)
      << "\nestimator_model=" << CanonicalYaml(e.estimator_model);
@@ -190,20 +319,12 @@ ExperimentSpec LoadExperiment(const std::string& path) {
     id << "\nestimator=" << es.label << ":" << es.name << ":" << CanonicalYaml(es.params);
   }
   id << "\nseeds=" << e.seed_base << "x" << e.seed_count;
-  for (const auto& p : e.points) id << "\npoint=" << p.label;
-  e.canonical = id.str();
-
-  // Resolve every case once now, so a bad combination fails before anything runs. Seeds do not
-  // change inputs: one per (scenario, point) suffices.
-  for (std::size_t s = 0; s < e.scenarios.size(); ++s) {
-    for (std::size_t p = 0; p < e.points.size(); ++p) {
-      CaseId id_c;
-      id_c.scenario = static_cast<int>(s);
-      id_c.point = static_cast<int>(p);
-      id_c.index = (s * e.points.size() + p) * static_cast<std::size_t>(e.seed_count);
-      ResolveCase(e, id_c);
-    }
+  for (std::size_t p = 0; p < n_points; ++p) id << "\npoint=" << e.points.at(p).label;
+  std::sort(e.input_files.begin(), e.input_files.end());
+  for (const auto& [file, content] : e.input_files) {
+    id << "\ninput_file=" << file << ":" << HashText(content);
   }
+  e.canonical = id.str();
   return e;
 }
 

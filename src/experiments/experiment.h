@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,10 +21,46 @@ struct EstimatorSpec {
   YAML::Node params;  // its parameter map (may be empty)
 };
 
+// Where a node stands in a YAML text: the keys from its root ("scenarios", "0", ...). Inputs
+// are parsed afresh from their text for each case, so that every node keeps its line and column
+// (yaml-cpp's Clone drops them) and no node is shared between threads.
+using YamlKeys = std::vector<std::string>;
+
+// One value a sweep point sets: the dotted path it sets, the value, and where the value stands
+// in the experiment file.
+struct SweepSetting {
+  std::string path;
+  YAML::Node value;
+  YamlKeys source;
+};
+
 // One point of the sweep: the values it sets, by dotted path.
 struct SweepPoint {
-  std::vector<std::pair<std::string, YAML::Node>> settings;
+  std::vector<SweepSetting> settings;
   std::string label;  // "path=value, ..." or "base"
+};
+
+// The sweep's points without listing them: a cross product is indexed in mixed radix (the last
+// axis fastest), so that a sweep of many points costs memory per axis value, not per point.
+class Sweep {
+ public:
+  struct Axis {
+    std::string path;
+    std::vector<YAML::Node> values;
+    std::vector<std::string> labels;
+    YamlKeys source;  // the axis' values list in the experiment file
+  };
+  static Sweep Base();                                  // one point, no settings
+  static Sweep Product(std::vector<Axis> axes);         // at least one axis, each non-empty
+  static Sweep List(std::vector<SweepPoint> points);    // at least one point
+  std::size_t size() const;
+  SweepPoint at(std::size_t index) const;
+  const std::vector<Axis>& axes() const { return axes_; }
+  bool isProduct() const { return !axes_.empty(); }
+
+ private:
+  std::vector<Axis> axes_;         // product sweeps
+  std::vector<SweepPoint> list_;   // list sweeps and the base point
 };
 
 struct ExperimentSpec {
@@ -33,11 +70,20 @@ struct ExperimentSpec {
   YAML::Node model, estimator_model;          // parsed model files
   std::vector<YAML::Node> scenarios;          // scenario maps
   std::vector<std::string> scenario_sources;  // where each came from
+  // The texts every case is parsed from: the experiment file, the model files, and per scenario
+  // its file's text (empty for a scenario written in the experiment) and its keys in that text.
+  std::shared_ptr<const std::string> text, model_text, estimator_model_text;
+  std::vector<std::shared_ptr<const std::string>> scenario_texts;
+  std::vector<YamlKeys> scenario_keys;
+  // Files the scenarios read (time series), with their content, in the identity of the results.
+  std::vector<std::pair<std::string, std::string>> input_files;
+  // (scenario, point) pairs resolved on load; the rest resolve when their cases run.
+  std::size_t checked_inputs = 0;
   YAML::Node sensors, metrics;
   std::vector<EstimatorSpec> estimators;
   std::uint64_t seed_base = 0;
   int seed_count = 1;
-  std::vector<SweepPoint> points;  // at least one ("base")
+  Sweep points = Sweep::Base();  // at least one point ("base")
   bool time_series = true;         // write per-case estimate time series
   bool truth_series = true;        // write each ground truth's CSV
   bool paper_claims = false;       // write claims.md (paper reproduction)
@@ -54,6 +100,15 @@ struct CaseId {
   int scenario = 0, point = 0, seed = 0;
 };
 CaseId CaseOf(const ExperimentSpec& e, std::size_t index);
+
+// Upper bound of `sweep.max_cases`; a results folder holds one file per case.
+constexpr std::size_t kMaxCasesLimit = 1000000;
+// `check` and `run` resolve every (scenario, sweep point) pair on load up to this many (about
+// 5 ms each); beyond it, each axis value at least once, and the rest when their cases run.
+constexpr std::size_t kFullCheckLimit = 1000;
+
+// The node at `keys` in a fresh parse of `text` (named `file` in messages).
+YAML::Node FreshNode(const std::string& text, const std::string& file, const YamlKeys& keys);
 
 // Loads and validates (including every case's resolved model, scenario, sensors and estimator
 // parameters). Throws InputError.

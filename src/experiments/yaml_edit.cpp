@@ -5,7 +5,7 @@
 
 namespace tiplab {
 
-void SetYamlPath(YAML::Node root, const std::string& path, const YAML::Node& value) {
+void SetYamlPath(YAML::Node root, const std::string& path, const YAML::Node& value, bool copy) {
   std::vector<std::string> keys;
   std::stringstream ss(path);
   std::string k;
@@ -40,9 +40,9 @@ void SetYamlPath(YAML::Node root, const std::string& path, const YAML::Node& val
     }
     if (i + 1 == keys.size()) {
       if (node.IsMap()) {
-        node[keys[i]] = YAML::Clone(value);
+        node[keys[i]] = copy ? YAML::Clone(value) : value;
       } else {
-        node[std::stoul(keys[i])] = YAML::Clone(value);
+        node[std::stoul(keys[i])] = copy ? YAML::Clone(value) : value;
       }
       return;
     }

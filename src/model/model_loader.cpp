@@ -223,4 +223,6 @@ ExcavatorModel ParseModel(const std::string& text, const std::string& name) {
 
 ExcavatorModel LoadModel(const std::string& path) { return ReadModel(LoadYamlFile(path)); }
 
+ExcavatorModel ReadModelNode(const YamlValue& root) { return ReadModel(root); }
+
 }  // namespace tiplab

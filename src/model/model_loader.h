@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "common/yaml_reader.h"
 #include "model/excavator_model.h"
 
 namespace tiplab {
@@ -13,5 +14,7 @@ namespace tiplab {
 ExcavatorModel LoadModel(const std::string& path);
 // The same for text in memory; `name` stands for the file name in messages.
 ExcavatorModel ParseModel(const std::string& text, const std::string& name);
+// The same for a parsed document (its nodes' lines and columns name the places in messages).
+ExcavatorModel ReadModelNode(const YamlValue& root);
 
 }  // namespace tiplab
