@@ -32,7 +32,8 @@ tiplab_add_test(dynamics_tests full
   dynamics/simulation_behaviour_test.cpp)
 tiplab_add_test(dynamics_unit_tests quick
   dynamics/hydraulic_cylinder_test.cpp
-  dynamics/stroke_command_test.cpp)
+  dynamics/stroke_command_test.cpp
+  dynamics/scenario_checks_test.cpp)
 tiplab_add_test(estimation_filter_tests quick
   estimation/noise_test.cpp
   estimation/filters_test.cpp
@@ -96,3 +97,10 @@ tiplab_add_test(validation_excavator_tests full
   validation/excavator_cvode_test.cpp
   validation/integrator_check_test.cpp)
 target_link_libraries(validation_excavator_tests PRIVATE tiplab_validation)
+
+# The program against hostile but fair inputs and faults (issue 13): folders, full disks,
+# signals, concurrent runs, damaged results, messages.
+tiplab_add_test(cli_robustness_tests quick cli/cli_robustness_test.cpp)
+add_dependencies(cli_robustness_tests tiplab_cli)
+tiplab_add_test(input_fuzz_tests quick experiments/input_fuzz_test.cpp)
+tiplab_add_test(case_file_tests quick experiments/case_file_test.cpp common/files_test.cpp)

@@ -4,6 +4,7 @@
 #include "common/input_error.h"
 #include "common/yaml_reader.h"
 #include "experiments/experiment.h"
+#include "model/excavator_model.h"
 #include "model/model_loader.h"
 #include "model/model_summary.h"
 
@@ -22,13 +23,25 @@ Action AddCheckCommand(CLI::App& app) {
         const std::string kind = LoadYamlFile(f).asMap().getString("kind");
         if (kind == "experiment") {
           const ExperimentSpec e = LoadExperiment(f);
+          const std::size_t pairs = e.scenarios.size() * e.points.size();
           std::cout << "experiment '" << e.name << "' (" << f << "): " << e.scenarios.size()
                     << " scenarios x " << e.points.size() << " sweep points x " << e.seed_count
                     << " seeds = " << e.caseCount() << " cases, " << e.estimators.size()
-                    << " estimators; every case resolves\n";
+                    << " estimators; "
+                    << (e.checked_inputs == pairs
+                            ? std::string("every case resolves")
+                            : std::to_string(e.checked_inputs) + " of " + std::to_string(pairs) +
+                                  " (scenario, sweep point) pairs resolve, every axis value "
+                                  "among them; the rest resolve when their cases run")
+                    << "\n";
+          for (const std::string& w : ModelWarnings(LoadModel(e.model_file))) {
+            std::cerr << "warning: " << w << "\n";
+          }
           continue;
         }
-        std::cout << SummariseModel(LoadModel(f));
+        const ExcavatorModel m = LoadModel(f);
+        std::cout << SummariseModel(m);
+        for (const std::string& w : ModelWarnings(m)) std::cerr << "warning: " << w << "\n";
       } catch (const InputError& e) {
         std::cerr << "error: " << e.what() << "\n";
         status = 2;

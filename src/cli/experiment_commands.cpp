@@ -40,19 +40,21 @@ Action AddRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run an experiment (or one shard of it) and report");
   struct Opts {
     std::string file, out, shard = "0/1";
-    int threads = 0;
+    int threads = 0;  // 0: not given (all cores)
     bool no_plots = false, quiet = false;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("experiment", o->file, "experiment file (YAML)")->required();
   cmd->add_option("--out", o->out, "results folder")->required();
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--shard", o->shard, "run the cases with index % N == I only");
   cmd->add_flag("--no-plots", o->no_plots, "skip the matplotlib plots");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     try {
+      if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
       const ExperimentSpec e = LoadExperiment(o->file);
       RunOptions ro;
       ro.out_dir = o->out;

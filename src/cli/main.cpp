@@ -2,6 +2,7 @@
 // the library.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <vector>
@@ -9,6 +10,9 @@
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails a write with EFBIG, which every writer checks and
+  // reports, instead of killing the process with a half-written file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tiplab - excavator tip-over estimator validation on a Simbody ground truth"};
   app.require_subcommand(1);
   std::vector<tiplab::cli::Action> actions;

@@ -6,9 +6,13 @@
 
 #include "cli/commands.h"
 #include "common/build_info.h"
+#include "common/files.h"
 #include "common/input_error.h"
+#include "common/interrupt.h"
 #include "dynamics/simulate.h"
+#include "experiments/output_files.h"
 #include "model/model_loader.h"
+#include "model/model_summary.h"
 
 namespace tiplab::cli {
 
@@ -25,32 +29,68 @@ Action AddSimulateCommand(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     ExcavatorModel model;
     Scenario scenario;
+    std::string model_text, scenario_text;
     try {
+      if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
       model = LoadModel(o->model);
       scenario = LoadScenarioFile(o->scenario, model);
+      model_text = ReadWholeFile(o->model);
+      scenario_text = ReadWholeFile(o->scenario);
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
       return 2;
     }
-    std::filesystem::create_directories(o->out);
-    std::filesystem::copy_file(o->model, o->out + "/model.yaml",
-                               std::filesystem::copy_options::overwrite_existing);
-    std::filesystem::copy_file(o->scenario, o->out + "/scenario.yaml",
-                               std::filesystem::copy_options::overwrite_existing);
+    for (const std::string& w : ModelWarnings(model)) std::cerr << "warning: " << w << "\n";
+    // The folder's identity: the content of every input (time series included).
+    std::string identity = "model\n" + model_text + "\nscenario\n" + scenario_text;
+    for (const InputFile& f : scenario.input_files) identity += "\nfile " + f.path + "\n" + f.content;
+    const std::string hash = HashText(identity);
+    nlohmann::ordered_json marker;
+    marker["name"] = scenario.name;
+    marker["hash"] = hash;
+    marker["model_file"] = o->model;
+    marker["scenario_file"] = o->scenario;
+    try {
+      ClaimFolder(o->out, "simulation.json", hash, marker.dump(2) + "\n", "simulate");
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
     const std::string csv_path = o->out + "/truth.csv";
-    std::ofstream csv(csv_path + ".part");
-    csv << TruthCsvHeader() << "\n";
     std::unique_ptr<ExcavatorSystem> sys;
     SimulationResult res;
+    std::string write_error;  // the first failed write or close, if any
+    CatchInterrupts();
     try {
+      WriteFileAtomically(o->out + "/model.yaml", model_text);
+      WriteFileAtomically(o->out + "/scenario.yaml", scenario_text);
+      std::filesystem::remove(csv_path);  // a previous run's, of the same inputs
+      std::filesystem::remove(o->out + "/metadata.json");
+      OutputFile csv(csv_path + ".part");
+      csv.write(TruthCsvHeader() + "\n");
       sys = std::make_unique<ExcavatorSystem>(model, scenario);
-      res = Simulate(*sys, [&csv](const TruthRecord& r) { csv << TruthCsvRow(r) << "\n"; });
+      SimulateControl control;
+      control.keep_records = false;  // streamed to the file
+      control.stop = &InterruptSignal();
+      res = Simulate(
+          *sys,
+          [&](const TruthRecord& r) {
+            try {
+              csv.write(TruthCsvRow(r) + "\n");
+            } catch (const std::exception& e) {
+              write_error = e.what();
+              throw;
+            }
+          },
+          control);
+      if (write_error.empty()) csv.close();
+      if (write_error.empty()) std::filesystem::rename(csv_path + ".part", csv_path);
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
       return 2;
+    } catch (const std::exception& e) {
+      write_error = e.what();
     }
-    csv.close();
-    std::filesystem::rename(csv_path + ".part", csv_path);
     nlohmann::ordered_json meta;
     meta["model"] = model.name;
     meta["model_file"] = o->model;
@@ -66,9 +106,14 @@ Action AddSimulateCommand(CLI::App& app) {
                           {"realizations", res.stats.realizations}};
     meta["wall_seconds"] = res.stats.wall_seconds;
     meta["simulated_seconds"] = res.stats.simulated_seconds;
-    meta["records"] = res.records.size();
-    meta["ok"] = res.ok;
-    meta["failure"] = res.failure;
+    meta["records"] = res.record_count;
+    meta["ok"] = res.ok && write_error.empty();
+    meta["failure"] = write_error.empty() ? res.failure : write_error;
+    if (!meta["ok"].get<bool>()) {
+      meta["reason"] = !write_error.empty() ? "write failed"
+                       : res.interrupted    ? "interrupted"
+                                            : "simulation failed";
+    }
     meta["first_front_liftoff"] = res.first_front_liftoff;
     meta["first_rear_liftoff"] = res.first_rear_liftoff;
     meta["tipover_time"] = res.tipover_time;
@@ -79,10 +124,28 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["support_polygon_U"] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
     meta["contact_rows_per_track"] = model.undercarriage.contact_points_along;
     meta["git_revision"] = GitRevision();
-    std::ofstream(o->out + "/metadata.json") << meta.dump(2) << "\n";
+    std::string meta_error;
+    try {
+      WriteFileAtomically(o->out + "/metadata.json", meta.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      meta_error = e.what();
+    }
+    if (!write_error.empty() || !meta_error.empty()) {
+      std::cerr << "error: " << (write_error.empty() ? meta_error : write_error) << "\n"
+                << "error: the output in " << o->out << "/ is incomplete: "
+                << (write_error.empty() ? "truth.csv is complete (" + std::to_string(res.record_count) + " records)"
+                                        : "truth.csv.part holds only the records written before the failure")
+                << "; metadata.json "
+                << (meta_error.empty() ? "says ok: false" : "was not written") << "\n";
+      return 1;
+    }
     std::cout << "simulated " << res.stats.simulated_seconds << " s in " << res.stats.wall_seconds
-              << " s wall (" << res.stats.steps_taken << " steps); " << res.records.size()
+              << " s wall (" << res.stats.steps_taken << " steps); " << res.record_count
               << " records in " << csv_path << "\n";
+    if (res.interrupted) {
+      std::cerr << "error: " << res.failure << " (records so far kept; metadata says ok: false)\n";
+      return 128 + InterruptSignal().load();
+    }
     if (!res.ok) {
       std::cerr << "error: simulation failed " << res.failure << " (records so far kept)\n";
       return 1;

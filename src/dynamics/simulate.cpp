@@ -1,5 +1,6 @@
 #include "dynamics/simulate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -123,13 +124,15 @@ std::unique_ptr<Stepper> MakeStepper(const ExcavatorSystem& sys) {
 }  // namespace
 
 SimulationResult Simulate(const ExcavatorSystem& sys,
-                          const std::function<void(const TruthRecord&)>& on_record) {
+                          const std::function<void(const TruthRecord&)>& on_record,
+                          const SimulateControl& control) {
   SimulationResult out;
   const Scenario& sc = sys.scenario();
   const auto start = std::chrono::steady_clock::now();
   std::unique_ptr<Stepper> stepper;
   const long n_out = std::lround(sc.duration * sc.output_rate);
   double t_now = 0.0 - sc.settle_time;  // (not -0.0 in messages)
+  double last_t = 0.0;                  // time of the last record [s]
   try {
     stepper = MakeStepper(sys);
     // Settling: the commands hold still before t = 0; nothing is recorded.
@@ -146,20 +149,33 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
       if (out.first_rear_liftoff < 0 && !r.rear_edge_loaded) out.first_rear_liftoff = r.t;
       const bool tipped = std::max(std::abs(r.pitch), std::abs(r.roll)) > sc.stop_tilt;
       if (on_record) on_record(r);
-      out.records.push_back(std::move(r));
+      ++out.record_count;
+      last_t = r.t;
+      if (control.keep_records) out.records.push_back(std::move(r));
       if (tipped) {
         out.tipover_time = t_now;
+        break;
+      }
+      if (control.stop && control.stop->load() != 0 && k < n_out) {
+        out.ok = false;
+        out.interrupted = true;
+        std::ostringstream os;
+        os << "interrupted by signal " << control.stop->load() << " after the record at t = "
+           << last_t + 0.0 << " s";
+        out.failure = os.str();
         break;
       }
     }
   } catch (const std::exception& e) {
     out.ok = false;
+    // The integrator's own time if it got past the last record (+ 0.0: never "-0").
+    if (stepper) t_now = std::max(t_now, stepper->time());
     std::ostringstream os;
-    os << "at t = " << t_now << " s: " << e.what();
+    os << "at t = " << t_now + 0.0 << " s: " << e.what();
     out.failure = os.str();
   }
   if (stepper) stepper->FillStats(out.stats);
-  out.stats.simulated_seconds = out.records.empty() ? 0.0 : out.records.back().t;
+  out.stats.simulated_seconds = out.record_count == 0 ? 0.0 : last_t;
   out.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

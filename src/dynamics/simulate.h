@@ -6,6 +6,7 @@
 // dynamics/cvode_adapter.h projects a copy).
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,7 +26,9 @@ struct SimulationStats {
 };
 
 struct SimulationResult {
-  std::vector<TruthRecord> records;
+  std::vector<TruthRecord> records;  // empty when SimulateControl::keep_records is false
+  std::size_t record_count = 0;      // records made (kept or not)
+  bool interrupted = false;          // stopped by SimulateControl::stop (ok is false then)
   SimulationStats stats;
   bool ok = true;
   std::string failure;   // reason when !ok ("at t = ... s: ...")
@@ -34,8 +37,18 @@ struct SimulationResult {
   double tipover_time = -1;  // time the tilt passed the scenario's stop_tilt [s]; -1 never
 };
 
-// `on_record` (optional) sees every record as it is made (for streaming output).
+// How a caller steers a run: whether records are kept in memory (a streaming caller needs
+// none), and a flag that, once non-zero, ends the run after the record in hand (a signal
+// handler sets it; the value names the signal in the failure text).
+struct SimulateControl {
+  bool keep_records = true;
+  const std::atomic<int>* stop = nullptr;
+};
+
+// `on_record` (optional) sees every record as it is made (for streaming output); an exception
+// it throws (a failed write) ends the run as a failure.
 SimulationResult Simulate(const ExcavatorSystem& sys,
-                          const std::function<void(const TruthRecord&)>& on_record = {});
+                          const std::function<void(const TruthRecord&)>& on_record = {},
+                          const SimulateControl& control = {});
 
 }  // namespace tiplab
