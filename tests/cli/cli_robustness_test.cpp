@@ -383,6 +383,19 @@ TEST_F(Cli, ErrorsReachedThroughAnExperimentPointIntoTheUsersFile) {
   EXPECT_THAT(r.output, HasSubstr("e.yaml:" + std::to_string(rate_line) + ":18: scenario.output_rate: must be positive"));
 }
 
+TEST_F(Cli, ACentreOfMassOutsideTheTracksIsAWarningOfCheckAndSimulate) {
+  // The upper structure (17 of 36 kg) 5 m ahead: the machine's CoG lies metres off the tracks.
+  std::string model = Slurp(kModel);
+  model = Replace(model, "com: [-0.0225, 0.0, 0.050]", "com: [5.0, 0.0, 0.050]");
+  Write(dir("m.yaml"), model);
+  const Result check = Tiplab("check " + dir("m.yaml"));
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_THAT(check.output, HasSubstr("NEGATIVE: outside the support polygon"));
+  EXPECT_THAT(check.output, HasSubstr("warning: " + dir("m.yaml") + ": the centre of mass at the reference pose"));
+  const Result sim = Tiplab("simulate " + dir("m.yaml") + " " + scenario_ + " --out " + dir("o"));
+  EXPECT_THAT(sim.output, HasSubstr("warning: " + dir("m.yaml") + ": the centre of mass at the reference pose"));
+}
+
 TEST_F(Cli, MessagesForFoldersAndDeepNesting) {
   Result r = Tiplab("check " + root_.string());
   EXPECT_EQ(r.exit_code, 2);

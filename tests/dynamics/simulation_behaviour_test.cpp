@@ -98,7 +98,10 @@ TEST(SimulationBehaviour, IntegratorFailureKeepsPartialOutput) {
   const SimulationResult res = Simulate(sys);
   EXPECT_FALSE(res.ok);
   EXPECT_NE(res.failure.find("at t = "), std::string::npos) << res.failure;
+  // With no settling the run starts at t = -0 (the state's time is -settle_time): never shown.
+  EXPECT_EQ(res.failure.find("t = -0 "), std::string::npos) << res.failure;
   EXPECT_FALSE(res.records.empty());  // the record at t = 0 at least
+  EXPECT_EQ(res.record_count, res.records.size());
 }
 
 }  // namespace

@@ -118,5 +118,68 @@ TEST(InputFuzz, MutatedExperimentsLoadOrAreInputErrors) {
   EXPECT_GT(o.rejected, 0);
 }
 
+// Sweeps: the case count is checked as a product before anything is listed, and a sweep of
+// many points is neither listed in memory nor resolved point by point on load.
+class Sweeps : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("tiplab_sweeps_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+    fs::copy_file(kData + "/tiny_scenario.yaml", dir_ / "tiny_scenario.yaml",
+                  fs::copy_options::overwrite_existing);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // The tiny experiment with its sweep's axes replaced by `axes`.
+  std::string Write(const std::string& axes, const std::string& mode_extra = "") {
+    std::string text = ReadTextFile(kData + "/tiny_experiment.yaml");
+    text.replace(text.find("../../../models/"), 16, std::string(TIPLAB_SOURCE_DIR) + "/models/");
+    text = text.substr(0, text.find("sweep:")) + "sweep:\n  mode: product\n" + mode_extra +
+           "  axes:\n" + axes;
+    const std::string file = (dir_ / "sweep.yaml").string();
+    std::ofstream(file) << text;
+    return file;
+  }
+  static std::string Values(int n, double step) {
+    std::string v = "[";
+    for (int i = 0; i < n; ++i) v += (i ? ", " : "") + std::to_string((i + 1) * step);
+    return v + "]";
+  }
+  fs::path dir_;
+};
+
+TEST_F(Sweeps, AHugeProductIsRefusedNamingTheProduct) {
+  std::string axes;
+  for (const char* p : {"sensors.joint_accel_noise", "sensors.stroke_noise", "metrics.warning_horizon",
+                        "estimators.cog.alpha"}) {
+    axes += std::string("    - {path: ") + p + ", values: " + Values(100, 0.01) + "}\n";
+  }
+  try {
+    LoadExperiment(Write(axes, "  max_cases: 1000000\n"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the sweep has 1e+06 points x 1 scenarios x 3 seeds = 3e+06 "
+                                         "cases, more than max_cases = 1000000"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(Sweeps, ManyPointsAreIndexedNotListedAndEveryValueIsChecked) {
+  const std::string axes = "    - {path: sensors.joint_accel_noise, values: " + Values(40, 0.1) +
+                           "}\n    - {path: sensors.stroke_noise, values: " + Values(30, 1e-6) + "}\n";
+  const ExperimentSpec e = LoadExperiment(Write(axes));
+  EXPECT_EQ(e.points.size(), 1200u);
+  EXPECT_EQ(e.caseCount(), 3600u);
+  EXPECT_EQ(e.checked_inputs, 40u);  // the longest axis: every value of each axis once
+  EXPECT_EQ(e.points.at(0).label, "sensors.joint_accel_noise=0.100000, sensors.stroke_noise=0.000001");
+  EXPECT_EQ(e.points.at(31).label, "sensors.joint_accel_noise=0.200000, sensors.stroke_noise=0.000002");
+  // A bad value on the second axis fails on load although most pairs are not resolved.
+  std::string values = Values(29, 1e-6);
+  values.insert(values.size() - 1, ", -1");
+  const std::string with_bad = "    - {path: sensors.joint_accel_noise, values: " + Values(40, 0.1) +
+                               "}\n    - {path: sensors.stroke_noise, values: " + values + "}\n";
+  EXPECT_THROW(LoadExperiment(Write(with_bad)), InputError);
+}
+
 }  // namespace
 }  // namespace tiplab
