@@ -8,6 +8,8 @@
 #include "experiments/experiment.h"
 #include "experiments/report.h"
 #include "experiments/runner.h"
+#include "model/model_loader.h"
+#include "model/model_summary.h"
 
 namespace tiplab::cli {
 namespace {
@@ -56,6 +58,9 @@ Action AddRunCommand(CLI::App& app) {
     try {
       if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
       const ExperimentSpec e = LoadExperiment(o->file);
+      for (const std::string& w : ModelWarnings(LoadModel(e.model_file))) {
+        std::cerr << "warning: " << w << "\n";
+      }
       RunOptions ro;
       ro.out_dir = o->out;
       ro.threads = o->threads > 0 ? o->threads

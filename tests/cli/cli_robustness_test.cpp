@@ -256,7 +256,7 @@ TEST_F(Cli, TwoRunsIntoOneFolderEndAsOneRun) {
   ASSERT_EQ(Tiplab("run " + experiment_ + " --out " + dir("single") + " --no-plots --quiet --threads 1").exit_code, 0);
   const std::string run = kTiplab + " run " + experiment_ + " --out " + dir("shared") +
                           " --no-plots --quiet --threads 1 > /dev/null 2>&1";
-  const std::string both = "(" + run + ") & (" + run + ") & wait %1 && r1=0 || r1=1; wait %2 && r2=0 || r2=1; exit $((r1 + r2))";
+  const std::string both = run + " & p1=$!; " + run + " & p2=$!; wait $p1; r1=$?; wait $p2; r2=$?; exit $((r1 + r2))";
   const int rc = std::system(("/bin/bash -c '" + both + "'").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 0);
   ExpectSameResults(dir("single"), dir("shared"));

@@ -61,8 +61,10 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id too: test runs of other build trees may run at the same time.
     root_ = fs::temp_directory_path() /
-            ("tiplab_runner_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("tiplab_runner_" + std::to_string(getpid()) + "_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -72,8 +74,10 @@ class RunnerTest : public ::testing::Test {
 };
 
 TEST_F(RunnerTest, OneAndTwoThreadsGiveTheSameBytes) {
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("t1") + " --threads 1 --no-plots").exit_code, 0);
-  ASSERT_EQ(Tiplab("run " + kTiny + " --out " + dir("t2") + " --threads 2 --no-plots").exit_code, 0);
+  const Result r1 = Tiplab("run " + kTiny + " --out " + dir("t1") + " --threads 1 --no-plots");
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const Result r2 = Tiplab("run " + kTiny + " --out " + dir("t2") + " --threads 2 --no-plots");
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
   ExpectSameResults(dir("t1"), dir("t2"));
 }
 
