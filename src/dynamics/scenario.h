@@ -66,7 +66,9 @@ struct Scenario {
 // Bounds on a scenario's cost, so that a typo cannot queue a run of years or of terabytes.
 constexpr double kMaxDuration = 3600.0;    // recorded time [s]
 constexpr double kMaxSettleTime = 600.0;   // [s]
-constexpr double kMaxRecords = 2.0e6;      // duration x output_rate + 1 (about 1 kB each)
+// duration x output_rate + 1 records, each 1.1 kB in memory (the runner keeps them) and 2.4 kB
+// in truth.csv.
+constexpr double kMaxRecords = 1.0e6;
 constexpr double kMinGravity = 0.1, kMaxGravity = 30.0;  // [m/s^2]: the Moon's 1.6 to 3 g
 // Integrator step bounds [s]: below 1e-12 s the time itself loses its digits over a run of
 // seconds; above 10 s a step skips the whole dynamics of a machine.

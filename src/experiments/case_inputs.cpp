@@ -6,6 +6,7 @@
 
 #include "estimation/estimator_factory.h"
 #include "estimation/noise.h"
+#include "experiments/output_files.h"
 #include "experiments/yaml_edit.h"
 #include "common/yaml_reader.h"
 #include "model/model_loader.h"
@@ -198,6 +199,10 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
   }
   c.seed = CaseSeed(e, id);
   c.physical_key = CanonicalYaml(model) + "|" + CanonicalYaml(scen);
+  // Two scenario files of the same text may read different series files (relative paths).
+  for (const InputFile& f : c.scenario.input_files) {
+    c.physical_key += "|" + f.path + ":" + HashText(f.content);
+  }
   return c;
 }
 

@@ -33,7 +33,8 @@ struct CaseInputs {
   std::vector<ResolvedEstimator> estimators;
   MetricsConfig metrics;
   std::uint64_t seed = 0;      // noise seed of this case
-  std::string physical_key;    // equal keys: the same ground truth (model + scenario texts)
+  std::string physical_key;    // equal keys: the same ground truth (model + scenario texts +
+                               // the content of the files they read)
 };
 
 CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id);

@@ -59,7 +59,7 @@ TEST(ScenarioChecks, CostIsBounded) {
   EXPECT_THAT(ErrorOf("settle_time: 0", "settle_time: 1e9"),
               HasSubstr("settle_time: settling time 1e+09 s outside [0, 600] s"));
   EXPECT_THAT(ErrorOf("output_rate: 100", "output_rate: 1e9"),
-              HasSubstr("output_rate: duration x output_rate + 1 = 1 s x 1e+09 Hz + 1 = 1e+09 records; at most 2e+06"));
+              HasSubstr("output_rate: duration x output_rate + 1 = 1 s x 1e+09 Hz + 1 = 1e+09 records; at most 1e+06"));
 }
 
 TEST(ScenarioChecks, GravityAndPayloadWithinTheirPhysicalRange) {
