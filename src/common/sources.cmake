@@ -1,5 +1,7 @@
 target_sources(tiplab PRIVATE
+  common/files.cpp
   common/input_error.cpp
+  common/interrupt.cpp
   common/yaml_reader.cpp
   common/text_escape.cpp
   common/csv_table.cpp

@@ -84,25 +84,28 @@ nlohmann::ordered_json TipEventsJson(const TipEvents& e) {
                                 {"tipover", e.tipover}};
 }
 
+void UpdateTipEvents(const TruthRecord& r, bool first, TipEvents* ev) {
+  if (first) {
+    ev->front_loaded_at_rest = r.front_edge_loaded;
+    ev->rear_loaded_at_rest = r.rear_edge_loaded;
+  }
+  if (ev->front_liftoff < 0 && !r.front_edge_loaded) ev->front_liftoff = r.t;
+  if (ev->rear_liftoff < 0 && !r.rear_edge_loaded) ev->rear_liftoff = r.t;
+  if (ev->edge_loading < 0 && r.edge_load != SupportEdge::kNone) {
+    ev->edge_loading = r.t;
+    ev->edge_loading_edge = r.edge_load;
+  }
+  if (ev->no_return < 0 && r.esm <= 0) {
+    ev->no_return = r.t;
+    ev->no_return_edge = r.esm_edge;
+  }
+  if (ev->no_return_dynamic < 0 && r.esm_dynamic <= 0) ev->no_return_dynamic = r.t;
+}
+
 TipEvents FindTipEvents(const std::vector<TruthRecord>& records, double tipover_time) {
   TipEvents ev;
   ev.tipover = tipover_time;
-  if (records.empty()) return ev;
-  ev.front_loaded_at_rest = records.front().front_edge_loaded;
-  ev.rear_loaded_at_rest = records.front().rear_edge_loaded;
-  for (const TruthRecord& r : records) {
-    if (ev.front_liftoff < 0 && !r.front_edge_loaded) ev.front_liftoff = r.t;
-    if (ev.rear_liftoff < 0 && !r.rear_edge_loaded) ev.rear_liftoff = r.t;
-    if (ev.edge_loading < 0 && r.edge_load != SupportEdge::kNone) {
-      ev.edge_loading = r.t;
-      ev.edge_loading_edge = r.edge_load;
-    }
-    if (ev.no_return < 0 && r.esm <= 0) {
-      ev.no_return = r.t;
-      ev.no_return_edge = r.esm_edge;
-    }
-    if (ev.no_return_dynamic < 0 && r.esm_dynamic <= 0) ev.no_return_dynamic = r.t;
-  }
+  for (std::size_t i = 0; i < records.size(); ++i) UpdateTipEvents(records[i], i == 0, &ev);
   return ev;
 }
 

@@ -68,6 +68,9 @@ double EventTime(const TipEvents& e, TipEvent which);
 // The events as written in metadata.json and in the case files of an experiment.
 nlohmann::ordered_json TipEventsJson(const TipEvents& e);
 
+// Adds one record (in time order; `first` for the run's first record) to the events found so
+// far: the streaming form, for runs that do not keep their records.
+void UpdateTipEvents(const TruthRecord& r, bool first, TipEvents* events);
 // `tipover_time`: the simulation's stop time (-1 when it did not stop).
 TipEvents FindTipEvents(const std::vector<TruthRecord>& records, double tipover_time);
 
