@@ -17,6 +17,7 @@ endfunction()
 tiplab_add_test(common_tests quick
   common/yaml_reader_test.cpp)
 tiplab_add_test(model_tests quick
+  model/support_test.cpp
   model/model_loader_test.cpp
   model/model_checks_test.cpp)
 tiplab_add_test(kinematics_tests quick

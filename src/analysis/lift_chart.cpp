@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/support.h"
+
 namespace tiplab {
 namespace {
 
@@ -128,10 +130,10 @@ LiftPointResult LiftChartCalculator::evaluateAt(const LiftPosture& posture,
   r.load_point_U = load_U;
 
   // Tipping: weight and load balance about the tipping line (a horizontal line in U).
-  const Undercarriage& uc = model_.undercarriage;
   const int axis = direction == LiftDirection::kFront ? 0 : 1;
-  const double edge = direction == LiftDirection::kFront ? 0.5 * uc.track_length
-                                                         : 0.5 * (uc.gauge + uc.shoe_width);
+  const SupportRectangle support = SupportOf(model_);
+  const double edge =
+      direction == LiftDirection::kFront ? support.half_length : support.half_width;
   r.machine_lever = edge - com_U[axis];
   r.tipping_lever = load_U[axis] - edge;
   if (r.machine_lever <= 0) {

@@ -6,6 +6,7 @@
 
 #include "common/input_error.h"
 #include "dynamics/simulate.h"
+#include "model/support.h"
 
 namespace tiplab {
 namespace {
@@ -25,13 +26,13 @@ struct EdgeState {
   double moment = 0, tilt = 0, sinkage = 0;
 };
 EdgeState AboutTippingLine(const TruthRecord& r, const ExcavatorSystem& sys, LiftDirection dir) {
-  const Undercarriage& uc = sys.model().undercarriage;
   const Eigen::Matrix3d r_wu = AttitudeOf(r);
   const bool front = dir == LiftDirection::kFront;
   // The outward axis of U, a point of the edge line (on the track bottoms) and the line's
   // direction chosen so that a positive moment about it lowers the outward side.
   const Eigen::Vector3d out_U = front ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const double reach = front ? 0.5 * uc.track_length : 0.5 * (uc.gauge + uc.shoe_width);
+  const SupportRectangle support = SupportOf(sys.model());
+  const double reach = front ? support.half_length : support.half_width;
   const Eigen::Vector3d p_e = r.u_origin_W + r_wu * (reach * out_U);
   const Eigen::Vector3d e = front ? r_wu.col(1) : Eigen::Vector3d(-r_wu.col(0));
   const SimTK::Vec3 g_s = sys.gravity();

@@ -9,6 +9,7 @@
 #include "common/input_error.h"
 #include "dynamics/simulate.h"
 #include "model/model_loader.h"
+#include "model/support.h"
 
 namespace tiplab::cli {
 
@@ -72,8 +73,8 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["first_front_liftoff"] = res.first_front_liftoff;
     meta["first_rear_liftoff"] = res.first_rear_liftoff;
     meta["tipover_time"] = res.tipover_time;
-    const double hx = 0.5 * model.undercarriage.track_length;
-    const double hy = 0.5 * (model.undercarriage.gauge + model.undercarriage.shoe_width);
+    const SupportRectangle support = SupportOf(model);
+    const double hx = support.half_length, hy = support.half_width;
     // Corners counter-clockwise seen from above, in U [m]; the loaded part of it per record is
     // first_loaded_row .. last_loaded_row in truth.csv.
     meta["support_polygon_U"] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};

@@ -7,11 +7,6 @@ namespace tiplab {
 
 double EdgeMargins::min() const { return std::min(std::min(front, rear), std::min(left, right)); }
 
-SupportRectangle SupportOf(const ExcavatorModel& model) {
-  const Undercarriage& u = model.undercarriage;
-  return SupportRectangle{0.5 * u.track_length, 0.5 * (u.gauge + u.shoe_width)};
-}
-
 EdgeMargins EdgeMarginsOf(const SupportRectangle& r, const Eigen::Vector2d& p) {
   EdgeMargins m;
   m.front = r.half_length - p.x();

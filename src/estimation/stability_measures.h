@@ -7,14 +7,9 @@
 
 #include "estimation/sensor_sample.h"
 #include "model/excavator_model.h"
+#include "model/support.h"
 
 namespace tiplab {
-
-struct SupportRectangle {
-  double half_length = 0;  // track_length / 2 [m]
-  double half_width = 0;   // (gauge + shoe_width) / 2 [m]
-};
-SupportRectangle SupportOf(const ExcavatorModel& model);
 
 EdgeMargins EdgeMarginsOf(const SupportRectangle& r, const Eigen::Vector2d& point);
 double NormalizedMargin(const SupportRectangle& r, const Eigen::Vector2d& point);

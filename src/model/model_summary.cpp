@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kinematics/excavator_kinematics.h"
+#include "model/support.h"
 
 namespace tiplab {
 
@@ -36,8 +37,8 @@ std::string SummariseModel(const ExcavatorModel& m) {
                        CylinderName(id), c.length_min, c.length_max, l_ref,
                        a.value.q[i] * 180.0 / M_PI, b.value.q[i] * 180.0 / M_PI);
   }
-  const double hx = 0.5 * m.undercarriage.track_length;
-  const double hy = 0.5 * (m.undercarriage.gauge + m.undercarriage.shoe_width);
+  const SupportRectangle support = SupportOf(m);
+  const double hx = support.half_length, hy = support.half_width;
   out += fmt::format("  support polygon (U)   x {:+.4f}..{:+.4f} m, y {:+.4f}..{:+.4f} m\n", -hx, hx,
                      -hy, hy);
   out += fmt::format("  static margin         {:.4f} m (CoG to nearest edge)\n",

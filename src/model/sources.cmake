@@ -3,4 +3,5 @@ target_sources(tiplab PRIVATE
   model/model_checks.cpp
   model/model_loader.cpp
   model/model_summary.cpp
+  model/support.cpp
 )

@@ -1,0 +1,17 @@
+// The support polygon of the tracks: the rectangle spanned by the two track contact rectangles,
+// in U (origin midway between the tracks on the track bottoms, x forward, y left):
+//   x in [-track_length/2, +track_length/2],  y in [-(gauge + shoe_width)/2, +(gauge + shoe_width)/2].
+// The one place it is computed (stability measures, metrics, lift chart, summaries, metadata).
+#pragma once
+
+#include "model/excavator_model.h"
+
+namespace tiplab {
+
+struct SupportRectangle {
+  double half_length = 0;  // track_length / 2 [m]
+  double half_width = 0;   // (gauge + shoe_width) / 2 [m]
+};
+SupportRectangle SupportOf(const ExcavatorModel& model);
+
+}  // namespace tiplab
