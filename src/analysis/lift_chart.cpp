@@ -156,8 +156,7 @@ LiftPointResult LiftChartCalculator::evaluateAt(const LiftPosture& posture,
     double gravity_term = 0;
     for (Link link : links) {
       if (link == Link::kBucket && !options_.with_bucket) continue;
-      const int body = static_cast<int>(link) + static_cast<int>(BodyIndex::kBoom);
-      gravity_term += kin_.masses()[body] * g * kin_.comJacobian(link, j)(1, k);
+      gravity_term += kin_.masses()[BodySlot(link)] * g * kin_.comJacobian(link, j)(1, k);
     }
     const CylinderParams& cyl = model_.cylinders[k];
     const double dl_dq = kin_.cylinderJoint(static_cast<CylinderId>(k)).lengthAt(j.q[k]).d1;

@@ -369,7 +369,7 @@ std::array<double, 3> ExcavatorSystem::holdingForces() const {
                                  Link::kConnectingLink};
   for (int i = 0; i < kNumLinks; ++i) {
     const Eigen::Matrix<double, 2, 3> j = kin_->comJacobian(links[i], initial_joints_);
-    generalized += kin_->masses()[2 + i] * j.transpose() * g_plane;
+    generalized += kin_->masses()[BodySlot(links[i])] * j.transpose() * g_plane;
   }
   std::array<double, 3> hold{};
   const double angle[3] = {initial_joints_.q[0], initial_joints_.q[1], initial_joints_.rocker};
@@ -532,7 +532,7 @@ ExcavatorSystem::Joints ExcavatorSystem::readJoints(const State& s) const {
   Joints j;
   const bool acc = s.getSystemStage() >= SimTK::Stage::Acceleration;
   for (int i = 0; i < 5; ++i) {
-    const MobilizedBody& b = bodies_[2 + i];
+    const MobilizedBody& b = body(BodyOf(Link(i)));
     j.q[i] = b.getOneQ(s, 0);
     j.qd[i] = b.getOneU(s, 0);
     j.qdd[i] = acc ? b.getOneUDot(s, 0) : 0.0;

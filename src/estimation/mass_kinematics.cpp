@@ -68,7 +68,7 @@ void MassKinematics::setPosture(const MechanismState& s, double swing_angle) {
   rp_u_[1] = rot_z(upper_com_);
   for (int i = 0; i < kNumLinks; ++i) {
     const Eigen::Vector2d com = o[i] + r_com_[i];
-    rp_u_[2 + i] = rot_z(Eigen::Vector3d(com.x(), com_y_[i], com.y()));
+    rp_u_[BodySlot(Link(i))] = rot_z(Eigen::Vector3d(com.x(), com_y_[i], com.y()));
   }
   for (int i = 1; i < kNumBodies; ++i) p_u_[i] = swing_origin_ + rp_u_[i];
 }
@@ -153,7 +153,7 @@ void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_i
   }
   for (int i = 0; i < kNumLinks; ++i) {
     const Eigen::Vector2d a = oa[i] + al[i] * J(r_com_[i]);
-    b[2 + i].a = Eigen::Vector3d(c_psi_ * a.x(), s_psi_ * a.x(), a.y());
+    b[BodySlot(Link(i))].a = Eigen::Vector3d(c_psi_ * a.x(), s_psi_ * a.x(), a.y());
   }
   out->hdot_xy.setZero();
   if (rotational_inertia) {
@@ -172,9 +172,9 @@ ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
   ZmpSums sums;
   for (int i = 0; i < kNumLinks; ++i) {
     const Eigen::Vector2d a = oa[i] + al[i] * J(r_com_[i]);
-    const double m = masses_[2 + i];
+    const double m = masses_[BodySlot(Link(i))];
     const Eigen::Vector3d f(m * c_psi_ * a.x(), m * s_psi_ * a.x(), m * a.y());
-    const Eigen::Vector3d& p = p_u_[2 + i];
+    const Eigen::Vector3d& p = p_u_[BodySlot(Link(i))];
     sums.fz += f.z();
     sums.mx += p.x() * f.z() - p.z() * f.x();
     sums.my += p.y() * f.z() - p.z() * f.y();

@@ -81,7 +81,7 @@ ExcavatorKinematics::ExcavatorKinematics(const ExcavatorModel& model)
   masses_[0] = model.undercarriage.inertial.mass;
   masses_[1] = model.upper_structure.mass;
   for (int i = 0; i < kNumLinks; ++i) {
-    masses_[2 + i] = links[i]->mass;
+    masses_[BodySlot(Link(i))] = links[i]->mass;
     com_ref_[i] = PlanePoint(links[i]->com.x(), links[i]->com.z());
     com_y_[i] = links[i]->com.y();
   }

@@ -68,6 +68,17 @@ struct PointMotion {
 enum class BodyIndex { kUndercarriage = 0, kUpper = 1, kBoom = 2, kArm = 3, kBucket = 4,
                        kRocker = 5, kConnectingLink = 6 };
 constexpr int kNumBodies = 7;
+// The body of a link: the links follow U and S in BodyIndex order.
+constexpr BodyIndex BodyOf(Link link) {
+  return static_cast<BodyIndex>(static_cast<int>(link) + static_cast<int>(BodyIndex::kBoom));
+}
+// BodyOf(link) as an index into arrays in BodyIndex order (masses(), BodyMotions).
+constexpr int BodySlot(Link link) { return static_cast<int>(BodyOf(link)); }
+static_assert(BodyOf(Link::kBoom) == BodyIndex::kBoom && BodyOf(Link::kArm) == BodyIndex::kArm &&
+                  BodyOf(Link::kBucket) == BodyIndex::kBucket &&
+                  BodyOf(Link::kRocker) == BodyIndex::kRocker &&
+                  BodyOf(Link::kConnectingLink) == BodyIndex::kConnectingLink,
+              "Link and BodyIndex list the links in the same order");
 using BodyMotions = std::array<PointMotion, kNumBodies>;
 
 class ExcavatorKinematics {
