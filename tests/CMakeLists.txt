@@ -24,6 +24,8 @@ tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp
   kinematics/bucket_linkage_test.cpp
   kinematics/excavator_kinematics_test.cpp)
+tiplab_add_test(drive_tests quick
+  dynamics/cylinder_drive_test.cpp)
 # The loader tests run the built `tiplab check`.
 add_dependencies(model_tests tiplab_cli)
 tiplab_add_test(model_fuzz_tests quick

@@ -90,9 +90,7 @@ Action AddIntegrators(CLI::App* cmd) {
     validation::IntegratorCheckOptions options = args->options;
     options.drives.clear();
     for (const std::string& d : args->drives) {
-      options.drives.push_back(d == "kinematic" ? DriveMode::kKinematic
-                               : d == "servo"   ? DriveMode::kServo
-                                                : DriveMode::kHydraulic);
+      options.drives.push_back(DriveMode::Named(d));
     }
     const auto rows = validation::RunIntegratorCheck(model, options);
     std::cout << validation::WriteIntegratorCheck(rows, options, args->out);

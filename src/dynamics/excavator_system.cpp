@@ -1,5 +1,6 @@
 #include "dynamics/excavator_system.h"
 
+#include "dynamics/drive_registry.h"
 #include "dynamics/point_load_force.h"
 
 #include <cmath>
@@ -113,135 +114,7 @@ class TrackContactImpl final : public SimTK::Force::Custom::Implementation {
   const ExcavatorSystem& sys_;
 };
 
-struct CylinderPins {
-  BodyIndex base_body, rod_body;
-  Vec3 base_station, rod_station;  // in the bodies' frames
-};
-
 }  // namespace
-
-// Servo and hydraulic cylinder forces, with their continuous states (z).
-// z layout per cylinder: servo {filtered stroke reference [m]}; hydraulic {spool [-],
-// p1 / p_supply, p2 / p_supply}: pressures are scaled by the supply pressure so that every z is
-// of order one for the integrator's error control.
-class ExcavatorSystem::CylinderForceImpl final : public SimTK::Force::Custom::Implementation {
- public:
-  CylinderForceImpl(const ExcavatorSystem& sys, const SimTK::GeneralForceSubsystem& forces,
-                    std::array<CylinderPins, 3> pins, std::array<double, 3> hold)
-      : sys_(sys), forces_(forces), pins_(pins), hold_(hold) {}
-
-  int zPerCylinder() const { return sys_.scenario().drive == DriveMode::kHydraulic ? 3 : 1; }
-  double pressureScale() const { return sys_.model().hydraulics.supply_pressure; }
-
-  void realizeTopology(State& s) const override {
-    const int n = zPerCylinder();
-    SimTK::Vector z(3 * n);
-    for (int i = 0; i < 3; ++i) {
-      if (n == 3) {
-        const CylinderParams& c = sys_.model().cylinders[i];
-        const double p_low = 0.1 * sys_.model().hydraulics.supply_pressure;
-        const HydraulicState x = HoldingState(c, hold_[i], p_low);
-        z[3 * i] = 0.0;
-        z[3 * i + 1] = x.p1 / pressureScale();
-        z[3 * i + 2] = x.p2 / pressureScale();
-      } else {
-        z[i] = sys_.scenario().initial_stroke[i];
-      }
-    }
-    z0_ = forces_.allocateZ(s, z);
-  }
-
-  // Length and rate of cylinder i, with the unit vector from base to rod pin in W.
-  void geometry(const State& s, int i, double* len, double* rate, Vec3* unit) const {
-    const CylinderPins& p = pins_[i];
-    const MobilizedBody& b = sys_.body(p.base_body);
-    const MobilizedBody& r = sys_.body(p.rod_body);
-    const Vec3 d = r.findStationLocationInGround(s, p.rod_station) -
-                   b.findStationLocationInGround(s, p.base_station);
-    *len = d.norm();
-    *unit = d / *len;
-    *rate = ~(*unit) * (r.findStationVelocityInGround(s, p.rod_station) -
-                        b.findStationVelocityInGround(s, p.base_station));
-  }
-
-  HydraulicState hydraulic(const State& s, int i) const {
-    const SimTK::Vector& z = forces_.getZ(s);
-    const int k = z0_ + 3 * i;
-    return HydraulicState{z[k], z[k + 1] * pressureScale(), z[k + 2] * pressureScale()};
-  }
-
-  StrokeSample reference(const State& s, int i) const {
-    StrokeSample r = sys_.scenario().commands[i]->at(s.getTime());
-    r.stroke += sys_.scenario().initial_stroke[i];
-    return r;
-  }
-
-  double servoBandwidth(int i) const {
-    return 2.0 * M_PI * sys_.model().cylinders[i].servo_bandwidth_hz;
-  }
-
-  // Force along cylinder i (extension positive) [N].
-  double force(const State& s, int i, double len, double rate) const {
-    const CylinderParams& c = sys_.model().cylinders[i];
-    const double stroke = len - c.length_min;
-    if (sys_.scenario().drive == DriveMode::kHydraulic) {
-      return HydraulicForce(c, hydraulic(s, i), stroke, rate);
-    }
-    // Servo: tracks the first-order-filtered reference zf, dzf/dt = w (s_ref - zf), in stroke
-    // and rate, on top of the static holding force.
-    const double zf = forces_.getZ(s)[z0_ + i];
-    const double zf_dot = servoBandwidth(i) * (reference(s, i).stroke - zf);
-    return hold_[i] + c.servo_stiffness * (zf - stroke) + c.servo_damping * (zf_dot - rate) +
-           CushionForce(c, stroke, rate);
-  }
-
-  void calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
-    for (int i = 0; i < 3; ++i) {
-      double len, rate;
-      Vec3 u;
-      geometry(s, i, &len, &rate, &u);
-      const double f = force(s, i, len, rate);
-      const CylinderPins& p = pins_[i];
-      sys_.body(p.rod_body).applyForceToBodyPoint(s, p.rod_station, f * u, body_forces);
-      sys_.body(p.base_body).applyForceToBodyPoint(s, p.base_station, -f * u, body_forces);
-    }
-  }
-
-  SimTK::Real calcPotentialEnergy(const State&) const override { return 0; }
-
-  void realizeAcceleration(const State& s) const override {
-    SimTK::Vector& zdot = forces_.updZDot(s);
-    for (int i = 0; i < 3; ++i) {
-      const CylinderParams& c = sys_.model().cylinders[i];
-      const StrokeSample ref = reference(s, i);
-      if (zPerCylinder() == 1) {
-        zdot[z0_ + i] = servoBandwidth(i) * (ref.stroke - forces_.getZ(s)[z0_ + i]);
-        continue;
-      }
-      double len, rate;
-      Vec3 u;
-      geometry(s, i, &len, &rate, &u);
-      const double stroke = len - c.length_min;
-      const HydraulicState x = hydraulic(s, i);
-      const double cmd = ValveCommand(c, sys_.model().hydraulics, x, stroke, ref.stroke, ref.rate);
-      const HydraulicRates r = HydraulicDerivatives(c, sys_.model().hydraulics, x, stroke, rate, cmd);
-      const int k = z0_ + 3 * i;
-      zdot[k] = r.spool;
-      zdot[k + 1] = r.p1 / pressureScale();
-      zdot[k + 2] = r.p2 / pressureScale();
-    }
-  }
-
-  bool dependsOnlyOnPositions() const override { return false; }
-
- private:
-  const ExcavatorSystem& sys_;
-  const SimTK::GeneralForceSubsystem& forces_;
-  std::array<CylinderPins, 3> pins_;
-  std::array<double, 3> hold_;
-  mutable SimTK::ZIndex z0_;
-};
 
 ExcavatorSystem::ExcavatorSystem(const ExcavatorModel& model, const Scenario& scenario)
     : model_(model), scenario_(scenario), matter_(system_), forces_(system_) {
@@ -400,46 +273,35 @@ void ExcavatorSystem::buildDrives() {
   }));
   }
 
-  const std::array<CylinderPins, 3> pins = {
-      CylinderPins{BodyIndex::kUpper, BodyIndex::kBoom, s3(p.boom_cylinder_base),
-                   s3(p.boom_cylinder_rod) - s3(p.boom_foot)},
-      CylinderPins{BodyIndex::kBoom, BodyIndex::kArm, s3(p.arm_cylinder_base) - s3(p.boom_foot),
-                   s3(p.arm_cylinder_rod) - s3(p.arm_pivot)},
-      CylinderPins{BodyIndex::kArm, BodyIndex::kRocker,
-                   s3(p.bucket_cylinder_base) - s3(p.arm_pivot),
-                   s3(p.rocker_link) - s3(p.rocker_pivot)}};
-
-  switch (scenario_.drive) {
-    case DriveMode::kPassive:
+  drive_ = MakeDrive(scenario_.drive, DriveSetup{model_, scenario_, *kin_, holdingForces()});
+  switch (drive_->action()) {
+    case CylinderDrive::Action::kNone:
       return;
-    case DriveMode::kKinematic: {
-      // Prescribe boom, arm and rocker angles from the commanded strokes.
+    case CylinderDrive::Action::kMotion: {
+      // Prescribe boom, arm and rocker angles as the drive says.
       const BodyIndex driven[3] = {BodyIndex::kBoom, BodyIndex::kArm, BodyIndex::kRocker};
       for (int i = 0; i < 3; ++i) {
-        const CylinderJoint joint = kin_->cylinderJoint(static_cast<CylinderId>(i));
-        const double l0 = model_.cylinders[i].length_min + scenario_.initial_stroke[i];
-        const std::shared_ptr<const StrokeCommand> cmd = scenario_.commands[i];
-        const char* name = CylinderName(static_cast<CylinderId>(i));
+        const CylinderDrive* drive = drive_.get();
         SimTK::Motion::Custom(
             bodies_[static_cast<int>(driven[i])],
-            new AngleMotion([joint, l0, cmd, name](double t, double* q, double* qd, double* qdd) {
-              const StrokeSample c = cmd->at(t);
-              const auto a = joint.angleAt(l0 + c.stroke);
-              if (!a.ok()) {
-                std::ostringstream os;
-                os << "kinematic drive: at t = " << t << " s the " << name << ": " << a.reason;
-                throw std::runtime_error(os.str());
-              }
-              *q = a.value.angle;
-              *qd = a.value.d1 * c.rate;
-              *qdd = a.value.d1 * c.accel + a.value.d2 * c.rate * c.rate;
+            new AngleMotion([drive, i](double t, double* q, double* qd, double* qdd) {
+              const JointSample j = drive->prescribedJoint(i, t);
+              *q = j.q, *qd = j.qd, *qdd = j.qdd;
             }));
       }
       return;
     }
-    case DriveMode::kServo:
-    case DriveMode::kHydraulic: {
-      auto* impl = new CylinderForceImpl(*this, forces_, pins, holdingForces());
+    case CylinderDrive::Action::kForce: {
+      const std::array<CylinderPins, 3> pins = {
+          CylinderPins{body(BodyIndex::kUpper), body(BodyIndex::kBoom), s3(p.boom_cylinder_base),
+                       s3(p.boom_cylinder_rod) - s3(p.boom_foot)},
+          CylinderPins{body(BodyIndex::kBoom), body(BodyIndex::kArm),
+                       s3(p.arm_cylinder_base) - s3(p.boom_foot),
+                       s3(p.arm_cylinder_rod) - s3(p.arm_pivot)},
+          CylinderPins{body(BodyIndex::kArm), body(BodyIndex::kRocker),
+                       s3(p.bucket_cylinder_base) - s3(p.arm_pivot),
+                       s3(p.rocker_link) - s3(p.rocker_pivot)}};
+      auto* impl = new CylinderForceElement(*drive_, model_, forces_, pins);
       cylinders_ = impl;
       SimTK::Force::Custom(forces_, impl);
       return;
@@ -492,7 +354,8 @@ void ExcavatorSystem::calcContactForces(const State& s, std::vector<Vec3>& f_W,
 std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) const {
   std::array<CylinderReading, 3> out;
   SimTK::Vector motion_forces;
-  if (scenario_.drive == DriveMode::kKinematic) matter_.findMotionForces(s, motion_forces);
+  const CylinderDrive::Action action = drive_->action();
+  if (action == CylinderDrive::Action::kMotion) matter_.findMotionForces(s, motion_forces);
   const Joints j = readJoints(s);
   for (int i = 0; i < 3; ++i) {
     const CylinderJoint& joint = kin_->cylinderJoint(static_cast<CylinderId>(i));
@@ -500,18 +363,12 @@ std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) co
     const double rate = i == 2 ? j.qd[3] : j.qd[i];
     const LengthDerivatives l = joint.lengthAt(angle);
     CylinderReading& r = out[i];
-    r.stroke_ref = scenario_.initial_stroke[i] + scenario_.commands[i]->at(s.getTime()).stroke;
+    r.stroke_ref = CommandedStroke(scenario_, i, s.getTime()).stroke;
     r.length = l.length;
     r.rate = l.d1 * rate;
-    if (cylinders_ != nullptr) {
-      Vec3 unit;
-      cylinders_->geometry(s, i, &r.length, &r.rate, &unit);
-      r.force = cylinders_->force(s, i, r.length, r.rate);
-      if (scenario_.drive == DriveMode::kHydraulic) {
-        const HydraulicState x = cylinders_->hydraulic(s, i);
-        r.p1 = x.p1, r.p2 = x.p2, r.spool = x.spool;
-      }
-    } else if (scenario_.drive == DriveMode::kKinematic) {
+    if (action == CylinderDrive::Action::kForce) {
+      cylinders_->read(s, i, &r);  // length and rate pin to pin
+    } else if (action == CylinderDrive::Action::kMotion) {
       // The motion's generalised force tau does the cylinder's virtual work: F dL = tau dq.
       const BodyIndex driven = i == 0 ? BodyIndex::kBoom : i == 1 ? BodyIndex::kArm : BodyIndex::kRocker;
       const int ui = body(driven).getFirstUIndex(s);

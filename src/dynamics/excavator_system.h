@@ -3,8 +3,8 @@
 // a grid of compliant contact points; the upper structure S on a swing pin (prescribed angle);
 // boom, arm, bucket, rocker and connecting link on pins in the side plane; the bucket loop
 // closed at the link-bucket pin D1 by two PointInPlane constraints (2 equations, no
-// redundancy); three cylinders as two-point force elements (servo, hydraulic) or as prescribed
-// joint motion (kinematic).
+// redundancy); three cylinders driven by the scenario's drive (dynamics/cylinder_drive.h): a
+// two-point force element (servo, hydraulic) or prescribed joint motion (kinematic).
 //
 // Frame W (Simbody's Ground) is the ground plane's frame: z normal to the plane. A slope is
 // modelled by tilting gravity in W, which is the same physics as tilting the plane.
@@ -16,6 +16,8 @@
 
 #include "dynamics/contact_law.h"
 #include "dynamics/hydraulic_cylinder.h"
+#include "dynamics/cylinder_drive.h"
+#include "dynamics/cylinder_force.h"
 #include "dynamics/scenario.h"
 #include "dynamics/simbody.h"
 #include "kinematics/excavator_kinematics.h"
@@ -28,14 +30,6 @@ struct ContactPoint {
   double area;      // tributary area [m^2]
   int track;        // 0 right (y < 0), 1 left
   int row;          // 0 rear ... rows-1 front
-};
-
-// Forces of one cylinder as the dynamics sees them.
-struct CylinderReading {
-  double length = 0, rate = 0;  // pin-to-pin [m, m/s]
-  double stroke_ref = 0;        // commanded stroke, from length_min [m]
-  double force = 0;             // along the cylinder, extension positive [N]
-  double p1 = 0, p2 = 0, spool = 0;  // hydraulic drive only
 };
 
 class ExcavatorSystem {
@@ -79,8 +73,6 @@ class ExcavatorSystem {
   };
   Joints readJoints(const SimTK::State& s) const;
 
-  class CylinderForceImpl;  // defined in the .cpp
-
  private:
   void buildBodies();
   void buildContact();
@@ -95,13 +87,14 @@ class ExcavatorSystem {
   MechanismState initial_joints_;
   SimTK::Vec3 gravity_;
   ContactSwitches switches_;
+  std::unique_ptr<CylinderDrive> drive_;  // before system_: its force element refers to it
 
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::array<SimTK::MobilizedBody, kNumBodies> bodies_;
   std::vector<ContactPoint> points_;
-  const CylinderForceImpl* cylinders_ = nullptr;  // owned by forces_
+  const CylinderForceElement* cylinders_ = nullptr;  // force drives only; owned by forces_
   SimTK::State initial_;
 };
 

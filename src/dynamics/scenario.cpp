@@ -6,13 +6,7 @@
 namespace tiplab {
 
 const char* DriveModeName(DriveMode m) {
-  switch (m) {
-    case DriveMode::kKinematic: return "kinematic";
-    case DriveMode::kServo: return "servo";
-    case DriveMode::kHydraulic: return "hydraulic";
-    case DriveMode::kPassive: return "passive";
-  }
-  return "?";
+  return m.name();
 }
 
 const char* IntegratorName(IntegratorMethod m) {
@@ -31,11 +25,7 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
   s.duration = m.getPositive("duration");
   s.settle_time = m.getNonNegative("settle_time");
   s.output_rate = m.getPositive("output_rate");
-  const std::string drive = m.getChoice("drive", {"kinematic", "servo", "hydraulic", "passive"});
-  s.drive = drive == "kinematic" ? DriveMode::kKinematic
-            : drive == "servo"   ? DriveMode::kServo
-            : drive == "passive" ? DriveMode::kPassive
-                                 : DriveMode::kHydraulic;
+  s.drive = DriveMode::Named(m.getChoice("drive", DriveNames()));
   {
     const YamlMap im = m.getMap("integrator");
     const std::string method = im.getChoice("method", {"rk_merson", "cpodes", "cvode"});

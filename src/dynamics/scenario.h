@@ -15,13 +15,36 @@
 
 namespace tiplab {
 
-enum class DriveMode {
-  kKinematic,  // strokes prescribed (C2 reference); actuator force read back
-  kServo,      // stiff stroke/velocity-tracking force with a finite-bandwidth reference
-  kHydraulic,  // valve-controlled double-acting cylinders with pressure dynamics
-  kPassive,    // no cylinder forces (for conservation tests only)
+// The scenario's `drive:`: the name of a drive in the registry (dynamics/drive_registry.h,
+// which builds it). The built-in drives have constants for programs and tests.
+class DriveMode {
+ public:
+  // Strokes prescribed (C2 reference); actuator force read back.
+  static const DriveMode kKinematic;
+  // Stiff stroke/velocity-tracking force with a finite-bandwidth reference.
+  static const DriveMode kServo;
+  // Valve-controlled double-acting cylinders with pressure dynamics.
+  static const DriveMode kHydraulic;
+  // No cylinder forces (for conservation tests only).
+  static const DriveMode kPassive;
+  // The registered drive of that name; std::invalid_argument for a name not registered.
+  static DriveMode Named(const std::string& name);
+
+  constexpr const char* name() const { return name_; }
+  bool operator==(const DriveMode& o) const;
+  bool operator!=(const DriveMode& o) const { return !(*this == o); }
+
+ private:
+  constexpr explicit DriveMode(const char* name) : name_(name) {}
+  const char* name_;  // static storage
 };
+inline constexpr DriveMode DriveMode::kKinematic{"kinematic"};
+inline constexpr DriveMode DriveMode::kServo{"servo"};
+inline constexpr DriveMode DriveMode::kHydraulic{"hydraulic"};
+inline constexpr DriveMode DriveMode::kPassive{"passive"};
 const char* DriveModeName(DriveMode m);
+// The names of the registered drives, in registry order (defined in drive_registry.cpp).
+std::vector<std::string> DriveNames();
 
 // kCvode: the isolated SUNDIALS CVODE BDF (tiplab_sundials) over y = (q, u, z), with Simbody's
 // projection (dynamics/cvode_adapter.h).

@@ -2,10 +2,17 @@
 target_sources(tiplab PRIVATE
   dynamics/contact_law.cpp
   dynamics/cvode_adapter.cpp
+  dynamics/cylinder_drive.cpp
+  dynamics/cylinder_force.cpp
+  dynamics/drive_registry.cpp
   dynamics/excavator_system.cpp
   dynamics/hydraulic_cylinder.cpp
+  dynamics/hydraulic_drive.cpp
+  dynamics/kinematic_drive.cpp
+  dynamics/passive_drive.cpp
   dynamics/point_load_force.cpp
   dynamics/scenario.cpp
+  dynamics/servo_drive.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp
   dynamics/truth_record.cpp
