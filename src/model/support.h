@@ -1,6 +1,7 @@
 // The support polygon of the tracks: the rectangle spanned by the two track contact rectangles,
-// in U (origin midway between the tracks on the track bottoms, x forward, y left):
-//   x in [-track_length/2, +track_length/2],  y in [-(gauge + shoe_width)/2, +(gauge + shoe_width)/2].
+// in U (origin at the centre of the track contact rectangle, on the track bottoms; x forward,
+// y left):
+//   x in [-track_length/2, +track_length/2],  y in [-w/2, +w/2],  w = gauge + shoe_width.
 // The one place it is computed (stability measures, metrics, lift chart, summaries, metadata).
 #pragma once
 
