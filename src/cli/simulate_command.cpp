@@ -13,6 +13,7 @@
 #include "experiments/output_files.h"
 #include "model/model_loader.h"
 #include "model/model_summary.h"
+#include "model/support.h"
 
 namespace tiplab::cli {
 
@@ -117,8 +118,8 @@ Action AddSimulateCommand(CLI::App& app) {
     meta["tipover_time"] = res.tipover_time;
     // Tip-over events with a physical meaning (docs/ground-truth.md, "Tip-over events").
     meta["events"] = TipEventsJson(res.events);
-    const double hx = 0.5 * model.undercarriage.track_length;
-    const double hy = 0.5 * (model.undercarriage.gauge + model.undercarriage.shoe_width);
+    const SupportRectangle support = SupportOf(model);
+    const double hx = support.half_length, hy = support.half_width;
     // Corners counter-clockwise seen from above, in U [m]; the loaded part of it per record is
     // first_loaded_row .. last_loaded_row in truth.csv.
     meta["support_polygon_U"] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};

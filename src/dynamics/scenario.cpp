@@ -19,13 +19,7 @@ std::string Bounded(const std::string& what, double v, const std::string& unit, 
 }  // namespace
 
 const char* DriveModeName(DriveMode m) {
-  switch (m) {
-    case DriveMode::kKinematic: return "kinematic";
-    case DriveMode::kServo: return "servo";
-    case DriveMode::kHydraulic: return "hydraulic";
-    case DriveMode::kPassive: return "passive";
-  }
-  return "?";
+  return m.name();
 }
 
 const char* IntegratorName(IntegratorMethod m) {
@@ -61,11 +55,7 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
       m.get("output_rate").fail(os.str());
     }
   }
-  const std::string drive = m.getChoice("drive", {"kinematic", "servo", "hydraulic", "passive"});
-  s.drive = drive == "kinematic" ? DriveMode::kKinematic
-            : drive == "servo"   ? DriveMode::kServo
-            : drive == "passive" ? DriveMode::kPassive
-                                 : DriveMode::kHydraulic;
+  s.drive = DriveMode::Named(m.getChoice("drive", DriveNames()));
   {
     const YamlMap im = m.getMap("integrator");
     const std::string method = im.getChoice("method", {"rk_merson", "cpodes", "cvode"});
