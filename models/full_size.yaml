@@ -35,8 +35,10 @@ undercarriage:
   track_length: 4.5        # [assumption] idler-sprocket contact length of the 50 t class
   shoe_width: 0.6          # [assumption] standard shoe of that class
   gauge: 2.75              # [assumption] track centre distance of that class
-  contact_points_along: 20 # grid per track: 20 x 2 points; refine in an experiment if needed
+  contact_points_along: 20 # readout rows per track (grid formulation: the grid, 20 x 2 points)
   contact_points_across: 2
+  contact_formulation: patch  # pressure integrated over each track's loaded patch (converged)
+  contact_sections: 1      # exact for a linear ground; soils: sections along x (docs/model.md)
 
 swing:
   axis_x: 0.0              # [assumption] swing axis over the centre of the tracks
@@ -120,9 +122,9 @@ hydraulics:
   relief_pressure: 4.0e7   # [source] function relief 400 bar
   relief_flow_gain: 5.0e-9 # [assumption] 0.01 m^3/s at 20 bar above the setting
 
-ground:                    # [assumption] firm, dry soil: 10 mm static sinkage
+ground:                    # [assumption] firm soil: the secant stiffness of North Gower clayey loam
+  type: elastic            # (Bekker, docs/model.md) at this machine's 92 kPa: 10 mm static sinkage
   stiffness: 9.0e6         # pressure per metre of sinkage [Pa/m]
   exponent: 1.0            # Winkler foundation (linear)
   damping: 20.0            # Hunt-Crossley [s/m]; well damped, as a soil is
-  friction: 0.6
-  transition_velocity: 0.005
+  friction: {model: bristle, coefficient: 0.6, stiction_length: 0.02, damping_time: 0.05}  # Janosi K of that loam

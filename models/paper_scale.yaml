@@ -37,8 +37,10 @@ undercarriage:
   track_length: 0.200      # [paper] support length Lsp
   shoe_width: 0.040        # [assumption] about 1:15 of a 20 t machine's shoe
   gauge: 0.160             # [assumption] same scale
-  contact_points_along: 20 # grid per track: 20 x 2 points
+  contact_points_along: 20 # readout rows per track (grid formulation: the grid, 20 x 2 points)
   contact_points_across: 2
+  contact_formulation: patch  # pressure integrated over each track's loaded patch (converged)
+  contact_sections: 1      # exact for a linear ground; soils: sections along x (docs/model.md)
 
 swing:
   axis_x: 0.0              # [assumption] swing axis over the centre of the support length
@@ -117,9 +119,6 @@ hydraulics:                # [assumption] reference-data s. 3 values at a scale 
   relief_pressure: 9.0e6
   relief_flow_gain: 1.0e-10  # 1e-4 m^3/s at 10 bar above the setting
 
-ground:                    # [assumption] a firm mat: about 0.2 mm static sinkage under 343 N
-  stiffness: 1.0e8
-  exponent: 1.0
-  damping: 20.0            # well damped: a lightly damped mat lets the machine rock for seconds
-  friction: 0.6
-  transition_velocity: 0.005
+ground:                    # [assumption] the lab floor the paper's scale machine stood on
+  type: rigid              # concrete: 10 um static sinkage, damping ratio 0.7 (docs/model.md)
+  friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}

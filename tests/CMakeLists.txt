@@ -28,11 +28,13 @@ add_dependencies(model_tests tiplab_cli)
 tiplab_add_test(model_fuzz_tests quick
   model/model_fuzz_test.cpp)
 tiplab_add_test(dynamics_tests full
+  dynamics/contact_behaviour_test.cpp
   dynamics/ground_truth_test.cpp
   dynamics/simulation_behaviour_test.cpp)
 tiplab_add_test(dynamics_unit_tests quick
   dynamics/hydraulic_cylinder_test.cpp
-  dynamics/stroke_command_test.cpp)
+  dynamics/stroke_command_test.cpp
+  dynamics/track_contact_test.cpp)
 tiplab_add_test(estimation_filter_tests quick
   estimation/noise_test.cpp
   estimation/filters_test.cpp

@@ -1,32 +1,38 @@
 #include "dynamics/contact_law.h"
 
-#include <cmath>
+#include <stdexcept>
 
 namespace tiplab {
 
-Eigen::Vector3d ContactForce(const GroundParams& g, const ContactSwitches& sw, double area,
-                             const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) {
-  const double d = -p_W.z();
-  if (!(d > 0)) return Eigen::Vector3d::Zero();
-  const double elastic = g.stiffness * area * (g.exponent == 1.0 ? d : std::pow(d, g.exponent));
-  const double damp = sw.damping ? 1.0 - 1.5 * g.damping * v_W.z() : 1.0;
-  const double fn = elastic * damp;
-  if (!(fn > 0)) return Eigen::Vector3d::Zero();  // separating fast: no pull
-  Eigen::Vector3d f(0, 0, fn);
-  if (sw.friction && g.friction > 0) {
-    const double vx = v_W.x(), vy = v_W.y();
-    const double scale = -g.friction * fn /
-                         std::sqrt(vx * vx + vy * vy + g.transition_velocity * g.transition_velocity);
-    f.x() = scale * vx;
-    f.y() = scale * vy;
+// Factories, each defined in its own file.
+std::unique_ptr<ContactLaw> MakeHuntCrossleyLaw(const GroundParams& g, const ContactSwitches& sw);
+std::unique_ptr<ContactLaw> MakePlasticSoilLaw(const GroundParams& g, const ContactSwitches& sw);
+
+namespace {
+
+struct Entry {
+  const char* name;
+  std::unique_ptr<ContactLaw> (*make)(const GroundParams&, const ContactSwitches&);
+};
+
+// The registry: one line per law.
+const Entry kLaws[] = {
+    {"hunt_crossley", &MakeHuntCrossleyLaw},  // dynamics/hunt_crossley_law.cpp
+    {"plastic_soil", &MakePlasticSoilLaw},    // dynamics/plastic_soil_law.cpp
+};
+
+}  // namespace
+
+std::unique_ptr<ContactLaw> MakeContactLaw(const std::string& name, const GroundParams& g,
+                                           const ContactSwitches& sw) {
+  for (const Entry& e : kLaws) {
+    if (name == e.name) return e.make(g, sw);
   }
-  return f;
+  throw std::invalid_argument("no contact law named '" + name + "'");
 }
 
-double ContactEnergy(const GroundParams& g, double area, double height) {
-  const double d = -height;
-  if (!(d > 0)) return 0.0;
-  return g.stiffness * area * std::pow(d, g.exponent + 1.0) / (g.exponent + 1.0);
+std::unique_ptr<ContactLaw> MakeContactLaw(const GroundParams& g, const ContactSwitches& sw) {
+  return MakeContactLaw(g.plastic ? "plastic_soil" : "hunt_crossley", g, sw);
 }
 
 }  // namespace tiplab

@@ -72,45 +72,6 @@ class AngleMotion final : public SimTK::Motion::Custom::Implementation {
   Fn fn_;
 };
 
-class TrackContactImpl final : public SimTK::Force::Custom::Implementation {
- public:
-  explicit TrackContactImpl(const ExcavatorSystem& sys) : sys_(sys) {}
-  void calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
-                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
-    // One lookup of U's pose and velocity; the points follow by rigid-body kinematics (the
-    // per-point Simbody lookups cost more than the contact law itself).
-    const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
-    const Transform& x_wu = u.getBodyTransform(s);
-    const SimTK::SpatialVec& v_wu = u.getBodyVelocity(s);
-    const GroundParams& g = sys_.model().ground;
-    const ContactSwitches sw = sys_.contactSwitches();
-    Vec3 force(0), moment(0);  // about U's origin, in W
-    for (const ContactPoint& c : sys_.contactPoints()) {
-      const Vec3 r = x_wu.R() * c.p_U;
-      const Vec3 p = x_wu.p() + r;
-      if (p[2] >= 0) continue;
-      const Vec3 v = v_wu[1] + v_wu[0] % r;
-      const Eigen::Vector3d f = ContactForce(g, sw, c.area, Eigen::Vector3d(p[0], p[1], p[2]),
-                                             Eigen::Vector3d(v[0], v[1], v[2]));
-      const Vec3 fv(f.x(), f.y(), f.z());
-      force += fv;
-      moment += r % fv;
-    }
-    body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(moment, force);
-  }
-  SimTK::Real calcPotentialEnergy(const State& s) const override {
-    const Transform& x_wu = sys_.body(BodyIndex::kUndercarriage).getBodyTransform(s);
-    double e = 0;
-    for (const ContactPoint& c : sys_.contactPoints()) {
-      e += ContactEnergy(sys_.model().ground, c.area, (x_wu * c.p_U)[2]);
-    }
-    return e;
-  }
-
- private:
-  const ExcavatorSystem& sys_;
-};
-
 struct CylinderPins {
   BodyIndex base_body, rod_body;
   Vec3 base_station, rod_station;  // in the bodies' frames
@@ -241,6 +202,60 @@ class ExcavatorSystem::CylinderForceImpl final : public SimTK::Force::Custom::Im
   mutable SimTK::ZIndex z0_;
 };
 
+// The track contact as one force element on U, with the contact's continuous states (soil
+// memory, friction bristles) as z. The wrench computed for the force is kept in a cache entry so
+// that the state rates (realizeAcceleration) reuse it.
+class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Implementation {
+ public:
+  ContactForceImpl(const ExcavatorSystem& sys, const SimTK::GeneralForceSubsystem& forces)
+      : sys_(sys), forces_(forces) {}
+
+  void realizeTopology(State& s) const override {
+    const int n = sys_.contact().stateCount();
+    if (n > 0) z0_ = forces_.allocateZ(s, SimTK::Vector(n, 0.0));
+    cache_ = forces_.allocateCacheEntry(s, SimTK::Stage::Dynamics,
+                                        new SimTK::Value<ContactWrench>());
+  }
+
+  const double* states(const State& s) const {
+    if (sys_.contact().stateCount() == 0) return nullptr;
+    return &forces_.getZ(s)[z0_];
+  }
+  double* updStates(State& s) const {
+    if (sys_.contact().stateCount() == 0) return nullptr;
+    return &forces_.updZ(s)[z0_];
+  }
+
+  void calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
+    const ContactWrench w = sys_.contact().calcWrench(sys_.undercarriageMotion(s), states(s));
+    SimTK::Value<ContactWrench>::updDowncast(forces_.updCacheEntry(s, cache_)) = w;
+    const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
+    body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(
+        Vec3(w.m_Uo_W.x(), w.m_Uo_W.y(), w.m_Uo_W.z()), Vec3(w.f_W.x(), w.f_W.y(), w.f_W.z()));
+  }
+
+  void realizeAcceleration(const State& s) const override {
+    const int n = sys_.contact().stateCount();
+    if (n == 0) return;
+    const ContactWrench& w = SimTK::Value<ContactWrench>::downcast(forces_.getCacheEntry(s, cache_));
+    SimTK::Vector& zdot = forces_.updZDot(s);
+    sys_.contact().calcRates(sys_.undercarriageMotion(s), w, states(s), &zdot[z0_]);
+  }
+
+  SimTK::Real calcPotentialEnergy(const State& s) const override {
+    return sys_.contact().calcEnergy(sys_.undercarriageMotion(s));
+  }
+
+  bool dependsOnlyOnPositions() const override { return false; }
+
+ private:
+  const ExcavatorSystem& sys_;
+  const SimTK::GeneralForceSubsystem& forces_;
+  mutable SimTK::ZIndex z0_;
+  mutable SimTK::CacheEntryIndex cache_;
+};
+
 ExcavatorSystem::ExcavatorSystem(const ExcavatorModel& model, const Scenario& scenario)
     : model_(model), scenario_(scenario), matter_(system_), forces_(system_) {
   // The payload rides in the bucket: merge it into the bucket's mass properties.
@@ -315,26 +330,10 @@ void ExcavatorSystem::buildBodies() {
 }
 
 void ExcavatorSystem::buildContact() {
-  const Undercarriage& uc = model_.undercarriage;
-  const int nx = uc.contact_points_along, ny = uc.contact_points_across;
-  // Trapezoidal grid: points on the rectangle's edges carry half (corners a quarter) of an
-  // interior point's area, so the hull of the points is the track's contact rectangle.
-  for (int track = 0; track < 2; ++track) {
-    const double yc = (track == 0 ? -0.5 : 0.5) * uc.gauge;
-    for (int i = 0; i < nx; ++i) {
-      const double x = -0.5 * uc.track_length + uc.track_length * i / (nx - 1);
-      const double wx = uc.track_length / (nx - 1) * (i == 0 || i == nx - 1 ? 0.5 : 1.0);
-      for (int k = 0; k < ny; ++k) {
-        double yk = yc, wy = uc.shoe_width;
-        if (ny > 1) {
-          yk = yc - 0.5 * uc.shoe_width + uc.shoe_width * k / (ny - 1);
-          wy = uc.shoe_width / (ny - 1) * (k == 0 || k == ny - 1 ? 0.5 : 1.0);
-        }
-        points_.push_back(ContactPoint{Vec3(x, yk, 0), wx * wy, track, i});
-      }
-    }
-  }
-  SimTK::Force::Custom(forces_, new TrackContactImpl(*this));
+  contact_ = std::make_unique<TrackContact>(model_.undercarriage, model_.ground, switches_);
+  auto* impl = new ContactForceImpl(*this, forces_);
+  contact_force_ = impl;
+  SimTK::Force::Custom(forces_, impl);
 }
 
 std::array<double, 3> ExcavatorSystem::holdingForces() const {
@@ -431,12 +430,9 @@ void ExcavatorSystem::assemble() {
   State s = system_.getDefaultState();
   s.setTime(-scenario_.settle_time);
   // Estimated static sinkage under the machine's weight (normal component of gravity).
-  const Undercarriage& uc = model_.undercarriage;
-  const double area = 2.0 * uc.track_length * uc.shoe_width;
   double mass = 0;
   for (double m : kin_->masses()) mass += m;
-  const double load = mass * std::abs(gravity_[2]);
-  const double sink = std::pow(load / (model_.ground.stiffness * area), 1.0 / model_.ground.exponent);
+  const double sink = contact_->staticSinkage(mass * std::abs(gravity_[2]));
   bodies_[0].setQToFitTranslation(s, Vec3(0, 0, -sink));
   if (!swingIsLocked()) bodies_[1].setOneQ(s, 0, scenario_.swing_angle);
   bodies_[2].setOneQ(s, 0, initial_joints_.q[0]);
@@ -446,26 +442,35 @@ void ExcavatorSystem::assemble() {
   bodies_[6].setOneQ(s, 0, initial_joints_.link - initial_joints_.rocker);
   system_.realize(s, SimTK::Stage::Position);
   system_.project(s, 1e-12);
+  // Soil memory starts at the initial sinkage (the machine was set down there), bristles relaxed.
+  if (double* z = contact_force_->updStates(s)) contact_->initialStates(undercarriageMotion(s), z);
   system_.realize(s, SimTK::Stage::Acceleration);
   initial_ = s;
 }
 
-void ExcavatorSystem::calcContactForces(const State& s, std::vector<Vec3>& f_W,
-                                        std::vector<Vec3>& p_W) const {
-  f_W.resize(points_.size());
-  p_W.resize(points_.size());
+UndercarriageMotion ExcavatorSystem::undercarriageMotion(const State& s) const {
   const Transform& x_wu = bodies_[0].getBodyTransform(s);
   const SimTK::SpatialVec& v_wu = bodies_[0].getBodyVelocity(s);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    const Vec3 r = x_wu.R() * points_[i].p_U;
-    const Vec3 p = x_wu.p() + r;
-    const Vec3 v = v_wu[1] + v_wu[0] % r;
-    const Eigen::Vector3d f = ContactForce(model_.ground, switches_, points_[i].area,
-                                           Eigen::Vector3d(p[0], p[1], p[2]),
-                                           Eigen::Vector3d(v[0], v[1], v[2]));
-    p_W[i] = p;
-    f_W[i] = Vec3(f.x(), f.y(), f.z());
+  UndercarriageMotion m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m.R_WU(i, j) = x_wu.R()[i][j];
+    m.p_WUo[i] = x_wu.p()[i];
+    m.w_WU[i] = v_wu[0][i];
+    m.v_WUo[i] = v_wu[1][i];
   }
+  return m;
+}
+
+const double* ExcavatorSystem::contactStates(const State& s) const {
+  return contact_force_->states(s);
+}
+
+ContactWrench ExcavatorSystem::calcContactWrench(const State& s) const {
+  return contact_->calcWrench(undercarriageMotion(s), contactStates(s));
+}
+
+ContactReadout ExcavatorSystem::contactReadout(const State& s) const {
+  return contact_->readout(undercarriageMotion(s), contactStates(s));
 }
 
 std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) const {

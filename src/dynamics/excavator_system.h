@@ -15,20 +15,13 @@
 #include <vector>
 
 #include "dynamics/contact_law.h"
+#include "dynamics/track_contact.h"
 #include "dynamics/hydraulic_cylinder.h"
 #include "dynamics/scenario.h"
 #include "dynamics/simbody.h"
 #include "kinematics/excavator_kinematics.h"
 
 namespace tiplab {
-
-// A contact point of the track grid, fixed on U.
-struct ContactPoint {
-  SimTK::Vec3 p_U;  // on the track bottom (z_U = 0) [m]
-  double area;      // tributary area [m^2]
-  int track;        // 0 right (y < 0), 1 left
-  int row;          // 0 rear ... rows-1 front
-};
 
 // Forces of one cylinder as the dynamics sees them.
 struct CylinderReading {
@@ -56,15 +49,19 @@ class ExcavatorSystem {
   const ExcavatorModel& model() const { return model_; }  // with the payload merged in the bucket
   const Scenario& scenario() const { return scenario_; }
   const ExcavatorKinematics& kinematics() const { return *kin_; }
-  const std::vector<ContactPoint>& contactPoints() const { return points_; }
+  const TrackContact& contact() const { return *contact_; }
   int rowsPerTrack() const { return model_.undercarriage.contact_points_along; }
   SimTK::Vec3 gravity() const { return gravity_; }  // in W [m/s^2]
   ContactSwitches contactSwitches() const { return switches_; }
   bool swingIsLocked() const { return scenario_.swing_amplitude == 0.0; }
 
-  // Contact force on U at each point, in W [N] (the same law the integrator sees).
-  void calcContactForces(const SimTK::State& s, std::vector<SimTK::Vec3>& f_W,
-                         std::vector<SimTK::Vec3>& p_W) const;
+  // U's pose and velocity in W (what the track contact needs).
+  UndercarriageMotion undercarriageMotion(const SimTK::State& s) const;
+  // The contact's continuous states (soil memory, bristles); nullptr when it has none.
+  const double* contactStates(const SimTK::State& s) const;
+  // Contact wrench on U (the same the integrator sees) and which readout points carry load.
+  ContactWrench calcContactWrench(const SimTK::State& s) const;
+  ContactReadout contactReadout(const SimTK::State& s) const;
   // Cylinder readings; requires Stage::Acceleration for the kinematic drive's force.
   std::array<CylinderReading, 3> readCylinders(const SimTK::State& s) const;
   // Loop-closure and prescribed-motion errors (max abs) at the position level [m or rad].
@@ -78,6 +75,7 @@ class ExcavatorSystem {
   Joints readJoints(const SimTK::State& s) const;
 
   class CylinderForceImpl;  // defined in the .cpp
+  class ContactForceImpl;   // defined in the .cpp
 
  private:
   void buildBodies();
@@ -98,7 +96,8 @@ class ExcavatorSystem {
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   std::array<SimTK::MobilizedBody, kNumBodies> bodies_;
-  std::vector<ContactPoint> points_;
+  std::unique_ptr<TrackContact> contact_;
+  const ContactForceImpl* contact_force_ = nullptr;  // owned by forces_
   const CylinderForceImpl* cylinders_ = nullptr;  // owned by forces_
   SimTK::State initial_;
 };

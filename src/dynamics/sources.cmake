@@ -3,10 +3,14 @@ target_sources(tiplab PRIVATE
   dynamics/contact_law.cpp
   dynamics/cvode_adapter.cpp
   dynamics/excavator_system.cpp
+  dynamics/hunt_crossley_law.cpp
   dynamics/hydraulic_cylinder.cpp
+  dynamics/plastic_soil_law.cpp
   dynamics/scenario.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp
+  dynamics/track_contact.cpp
+  dynamics/track_friction.cpp
   dynamics/truth_record.cpp
 )
 # tiplab_sundials (CVODE for integrator.method: cvode) is symbol-isolated from Simbody

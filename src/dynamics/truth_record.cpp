@@ -47,23 +47,17 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   TruthRecord r;
   r.t = s.getTime();
 
-  // Contact wrench about W's origin, with each force at the point where it acts on U.
-  std::vector<Vec3> f, p;
-  sys.calcContactForces(s, f, p);
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  const auto& points = sys.contactPoints();
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const Eigen::Vector3d fi = ToEigen(f[i]), pi = ToEigen(p[i]);
-    force += fi;
-    moment += pi.cross(fi);
-    if (fi.z() > 0) {
-      ++r.points_in_contact;
-      (points[i].track == 0 ? r.normal_right : r.normal_left) += fi.z();
-      const int row = points[i].row;
-      if (r.first_loaded_row < 0 || row < r.first_loaded_row) r.first_loaded_row = row;
-      r.last_loaded_row = std::max(r.last_loaded_row, row);
-    }
-  }
+  // Contact wrench about W's origin: the track contact's wrench about U's origin, shifted.
+  const ContactWrench cw = sys.calcContactWrench(s);
+  const SimTK::Vec3& p_wu = sys.body(BodyIndex::kUndercarriage).getBodyTransform(s).p();
+  const Eigen::Vector3d force = cw.f_W;
+  const Eigen::Vector3d moment = cw.m_Uo_W + ToEigen(p_wu).cross(force);
+  r.normal_right = cw.track[0].normal;
+  r.normal_left = cw.track[1].normal;
+  const ContactReadout ro = sys.contactReadout(s);
+  r.points_in_contact = ro.points_in_contact;
+  r.first_loaded_row = ro.first_loaded_row;
+  r.last_loaded_row = ro.last_loaded_row;
   r.rear_edge_loaded = r.first_loaded_row == 0;
   r.front_edge_loaded = r.last_loaded_row == sys.rowsPerTrack() - 1;
   r.contact_force_W = force;

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "common/input_error.h"
+#include "model/ground_params.h"
 
 namespace tiplab {
 
@@ -94,23 +95,17 @@ struct Undercarriage {
   double track_length = 0;     // contact length of each track [m] (support length)
   double shoe_width = 0;       // [m]
   double gauge = 0;            // distance between the track centre lines [m]
-  int contact_points_along = 0;   // grid per track, along x
-  int contact_points_across = 0;  // grid per track, along y
+  int contact_points_along = 0;   // grid per track, along x (patch: rows of the readout)
+  int contact_points_across = 0;  // grid per track, along y (patch: points of the readout)
+  // How the contact pressure becomes a wrench (src/dynamics/track_contact.h): "patch" integrates
+  // it over each track's loaded patch; "grid" samples it at the grid points above.
+  std::string contact_formulation = "patch";
+  int contact_sections = 1;  // patch: sections per track along x (quadrature, soil memory)
 };
 
 struct Swing {
   double axis_x = 0;          // swing axis position in U (y = 0) [m]
   double bearing_height = 0;  // S origin above the track bottoms [m]
-};
-
-// Compliant ground under the tracks: pressure p = stiffness * d^exponent * (1 + 1.5 damping v),
-// d the sinkage, v its rate; regularised Coulomb friction.
-struct GroundParams {
-  double stiffness = 0;            // [Pa / m^exponent]
-  double exponent = 0;             // [-]
-  double damping = 0;              // Hunt-Crossley dissipation [s/m]
-  double friction = 0;             // Coulomb coefficient [-]
-  double transition_velocity = 0;  // slip speed at which friction reaches mu N / sqrt(2) [m/s]
 };
 
 struct ExcavatorModel {

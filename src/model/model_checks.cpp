@@ -153,7 +153,31 @@ void CheckMassMomentsFinite(const ExcavatorModel& m, const ExcavatorKinematics& 
   }
 }
 
+// The ground's static sinkage under the machine's weight must lie in the range the contact model
+// is meant for: at least 1 um (stiffer needs ever smaller steps and stands for nothing the
+// rigid ground does not), at most 10 % of the track length (deeper, the machine is bellied).
+void CheckGround(const ExcavatorModel& m) {
+  const GroundParams& g = m.ground;
+  const std::string key = g.type == GroundType::kElastic ? "ground.stiffness"
+                          : g.type == GroundType::kSoil  ? "ground.name"
+                          : g.type == GroundType::kBekker ? "ground.k_phi"
+                                                          : "ground.type";
+  const double p = MeanGroundPressure(m);
+  const double d = StaticSinkage(g, p);
+  const double lo = 1e-6, hi = 0.1 * m.undercarriage.track_length;
+  if (!(d >= lo && d <= hi)) {
+    Fail(m, key, "static sinkage " + Num(d) + " m under the machine's weight (mean pressure " +
+                     Num(p) + " Pa) is outside 1e-06 .. " + Num(hi) +
+                     " m (1 um .. 10 % of the track length)");
+  }
+}
+
 }  // namespace
+
+double MeanGroundPressure(const ExcavatorModel& m) {
+  constexpr double kG = 9.80665;
+  return m.totalMass() * kG / (2.0 * m.undercarriage.track_length * m.undercarriage.shoe_width);
+}
 
 void ValidateModel(const ExcavatorModel& m) {
   CheckInertia(m, "undercarriage.body", m.undercarriage.inertial);
@@ -178,6 +202,7 @@ void ValidateModel(const ExcavatorModel& m) {
   for (int i = 0; i < kNumCylinders; ++i) CheckCylinder(m, kin, static_cast<CylinderId>(i));
   CheckLinkageOverStroke(m, kin);
   CheckMassMomentsFinite(m, kin);
+  CheckGround(m);
 }
 
 }  // namespace tiplab

@@ -8,5 +8,7 @@ namespace tiplab {
 
 // Throws InputError naming the file, line and key of the first violated condition.
 void ValidateModel(const ExcavatorModel& model);
+// Mean pressure of the machine's weight (standard gravity) on its two track rectangles [Pa].
+double MeanGroundPressure(const ExcavatorModel& model);
 
 }  // namespace tiplab

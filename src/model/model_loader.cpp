@@ -1,5 +1,6 @@
 #include "model/model_loader.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -135,6 +136,84 @@ CylinderParams ReadCylinder(const Section& s) {
   return c;
 }
 
+// Friction of the ground: the model and its keys; soils give coefficient, cohesion and the
+// stiction length themselves (tan phi, c, Janosi's K).
+FrictionParams ReadFriction(const Section& s, bool from_soil) {
+  FrictionParams f;
+  s.mark("model");
+  f.model = s.map().getChoice("model", {"bristle", "regularised"}) == "bristle"
+                ? FrictionModel::kBristle
+                : FrictionModel::kRegularised;
+  if (!from_soil) f.coefficient = s.nonNegative("coefficient");
+  if (f.model == FrictionModel::kBristle) {
+    if (!from_soil) f.stiction_length = s.positive("stiction_length");
+    f.damping_time = s.nonNegative("damping_time");
+  } else {
+    f.transition_velocity = s.positive("transition_velocity");
+  }
+  s.finish();
+  return f;
+}
+
+// Bekker-Wong soil from its parameters (table row or file), for shoes of width `shoe_width`.
+void SetSoil(GroundParams& g, double k_c, double k_phi, double n, double cohesion, double phi_deg,
+             double shear_modulus, double shoe_width) {
+  g.k_c = k_c;
+  g.k_phi = k_phi;
+  g.stiffness = BekkerModulus(k_c, k_phi, shoe_width);
+  g.exponent = n;
+  g.plastic = true;
+  g.friction.coefficient = std::tan(phi_deg * M_PI / 180.0);
+  g.friction.cohesion = cohesion;
+  g.friction.stiction_length = shear_modulus;
+}
+
+GroundParams ReadGround(const Section& s, const ExcavatorModel& m) {
+  GroundParams g;
+  s.mark("type");
+  const std::string type = s.map().getChoice("type", {"rigid", "elastic", "soil", "bekker"});
+  const double b = m.undercarriage.shoe_width;
+  if (type == "rigid") {
+    g.type = GroundType::kRigid;
+    g.friction = ReadFriction(s.sub("friction"), false);
+    const double area = 2.0 * m.undercarriage.track_length * b;
+    ResolveRigidGround(g, m.totalMass() * 9.80665 / area);
+  } else if (type == "elastic") {
+    g.type = GroundType::kElastic;
+    g.stiffness = s.positive("stiffness");
+    g.exponent = s.range("exponent", 1.0, 3.0);
+    g.damping = s.nonNegative("damping");
+    g.friction = ReadFriction(s.sub("friction"), false);
+  } else if (type == "soil") {
+    g.type = GroundType::kSoil;
+    g.soil = s.text("name");
+    const SoilProperties* soil = FindSoil(g.soil);
+    if (soil == nullptr) {
+      s.map().get("name").fail("unknown soil '" + g.soil + "'; the soils are: " + SoilNames());
+    }
+    g.damping = s.nonNegative("damping");
+    g.unloading_stiffness = kSoilUnloadingStiffness;
+    g.friction = ReadFriction(s.sub("friction"), true);
+    SetSoil(g, soil->k_c, soil->k_phi, soil->n, soil->cohesion, soil->phi_deg, soil->shear_modulus, b);
+  } else {
+    g.type = GroundType::kBekker;
+    const double k_c = s.nonNegative("k_c");
+    const double k_phi = s.positive("k_phi");
+    const double n = s.positive("n");
+    if (n > 2.0) s.map().get("n").fail("must lie in (0, 2], got " + s.map().get("n").asString());
+    const double c = s.nonNegative("cohesion");
+    s.mark("friction_angle_deg");
+    const double phi = s.map().getInRange("friction_angle_deg", 0.0, 60.0);
+    const double k = s.positive("shear_modulus");
+    g.unloading_stiffness = s.positive("unloading_stiffness");
+    g.damping = s.nonNegative("damping");
+    g.friction = ReadFriction(s.sub("friction"), true);
+    SetSoil(g, k_c, k_phi, n, c, phi, k, b);
+  }
+  s.finish();
+  return g;
+}
+
 ExcavatorModel ReadModel(const YamlValue& root) {
   ExcavatorModel m;
   m.source_file = root.location().file;
@@ -172,6 +251,13 @@ ExcavatorModel ReadModel(const YamlValue& root) {
   m.undercarriage.gauge = uc.positive("gauge");
   m.undercarriage.contact_points_along = uc.count("contact_points_along", 2, 1000);
   m.undercarriage.contact_points_across = uc.count("contact_points_across", 1, 100);
+  if (uc.map().has("contact_formulation")) {
+    uc.mark("contact_formulation");
+    m.undercarriage.contact_formulation = uc.map().getChoice("contact_formulation", {"patch", "grid"});
+  }
+  if (uc.map().has("contact_sections")) {
+    m.undercarriage.contact_sections = uc.count("contact_sections", 1, 1000);
+  }
   uc.finish();
 
   const Section sw = top.sub("swing");
@@ -202,13 +288,7 @@ ExcavatorModel ReadModel(const YamlValue& root) {
   m.hydraulics.relief_flow_gain = hy.positive("relief_flow_gain");
   hy.finish();
 
-  const Section gr = top.sub("ground");
-  m.ground.stiffness = gr.positive("stiffness");
-  m.ground.exponent = gr.range("exponent", 1.0, 3.0);
-  m.ground.damping = gr.nonNegative("damping");
-  m.ground.friction = gr.nonNegative("friction");
-  m.ground.transition_velocity = gr.positive("transition_velocity");
-  gr.finish();
+  m.ground = ReadGround(top.sub("ground"), m);
 
   top.finish();
   ValidateModel(m);

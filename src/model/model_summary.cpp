@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kinematics/excavator_kinematics.h"
+#include "model/model_checks.h"
 
 namespace tiplab {
 
@@ -42,6 +43,16 @@ std::string SummariseModel(const ExcavatorModel& m) {
                      -hy, hy);
   out += fmt::format("  static margin         {:.4f} m (CoG to nearest edge)\n",
                      std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())}));
+  const GroundParams& g = m.ground;
+  std::string ground = GroundTypeName(g.type);
+  if (g.type == GroundType::kSoil) ground += " " + g.soil;
+  const double p = MeanGroundPressure(m);
+  out += fmt::format("  ground                {}: p = {:.4g} d^{:.3g} Pa{}, friction {} (mu {:.3g})\n",
+                     ground, g.stiffness, g.exponent, g.plastic ? ", plastic" : "",
+                     FrictionModelName(g.friction.model), g.friction.coefficient);
+  out += fmt::format("  mean ground pressure  {:.2f} kPa (machine weight on both track rectangles)\n",
+                     p / 1e3);
+  out += fmt::format("  static sinkage        {:.4g} mm\n", StaticSinkage(g, p) * 1e3);
   return out;
 }
 

@@ -1,6 +1,8 @@
 // Shared helpers of the dynamics tests: bundled models and scenarios written inline.
 #pragma once
 
+#include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -35,6 +37,32 @@ inline std::string ScenarioText(const std::string& drive, const std::string& str
          ", swing_deg: 0}\ncommands:\n" + (commands.empty() ? hold : commands) +
          "swing: {" + swing + "}\nground: {slope_pitch_deg: 0, slope_roll_deg: 0, " + ground +
          "}\npayload: {mass: 0, com: [0, 0, 0]}\n";
+}
+
+// The paper-scale model with its ground block replaced by `ground` (a flow map) and, when
+// given, the contact formulation, readout/grid rows and sections set.
+inline ExcavatorModel PaperWithGround(const std::string& ground, const std::string& formulation = "",
+                                      int rows = 0, int sections = 0) {
+  std::ifstream in(std::string(TIPLAB_SOURCE_DIR) + "/models/paper_scale.yaml");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string t = ss.str();
+  const auto a = t.find("\nground:");
+  const auto b = t.find("\n\n", a + 1);
+  t = t.substr(0, a) + "\nground: " + ground + (b == std::string::npos ? "\n" : t.substr(b));
+  if (rows > 0) {
+    t = std::regex_replace(t, std::regex("contact_points_along: \\d+"),
+                           "contact_points_along: " + std::to_string(rows));
+  }
+  if (!formulation.empty()) {
+    t = std::regex_replace(t, std::regex("contact_formulation: \\w+"),
+                           "contact_formulation: " + formulation);
+  }
+  if (sections > 0) {
+    t = std::regex_replace(t, std::regex("contact_sections: \\d+"),
+                           "contact_sections: " + std::to_string(sections));
+  }
+  return ParseModel(t, "paper_scale_edited.yaml");
 }
 
 inline Scenario ParseScenario(const std::string& text, const ExcavatorModel& m) {

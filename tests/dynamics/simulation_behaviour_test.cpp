@@ -46,18 +46,31 @@ TEST(SimulationBehaviour, DrivesTrackTheirCommands) {
 }
 
 // The paper reports Table 3 as stable and Table 4 as tipping. On the documented default
-// assumptions (1 Hz, the only frequencies at which its velocity amplitudes fit the scale
-// cylinders' strokes are >= 0.62 Hz), both tip: the scale machine's front is a fifth of its
-// mass. This test pins down what the model does; docs/ground-truth.md says so.
-TEST(SimulationBehaviour, PaperInputsTipTheScaleMachineInBothTables) {
-  const ExcavatorModel m = BundledModel("paper_scale");
+// assumptions (1 Hz: the only frequencies at which its velocity amplitudes fit the scale
+// cylinders' strokes are >= 0.62 Hz) the verdict is the ground's: on the bundled rigid floor both
+// tables stand (the base pitches less than 1 deg); on a soft mat (1e8 Pa/m) both tip, Table 4
+// first. This test pins down what the model does; docs/ground-truth.md gives the other grounds.
+TEST(SimulationBehaviour, PaperInputsStandOnTheFloorAndTipOnASoftMat) {
+  const ExcavatorModel floor = BundledModel("paper_scale");
+  ASSERT_EQ(floor.ground.type, GroundType::kRigid);
+  const ExcavatorModel mat = testing::PaperWithGround(
+      "{type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, "
+      "coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}");
   double tip[2];
   const double amp[2][3] = {{0.150, 0.120, 0.025}, {0.160, 0.125, 0.030}};
   for (int k = 0; k < 2; ++k) {
-    const Scenario sc = ParseScenario(
-        ScenarioText("kinematic", "[0.020, 0.025, 0.020]", 3.0, 1.0, 100, 1e-6,
-                     PaperCommands(amp[k][0], amp[k][1], amp[k][2])), m);
-    const ExcavatorSystem sys(m, sc);
+    const std::string text = ScenarioText("kinematic", "[0.020, 0.025, 0.020]", 3.0, 1.0, 100,
+                                          1e-6, PaperCommands(amp[k][0], amp[k][1], amp[k][2]));
+    {
+      const ExcavatorSystem sys(floor, ParseScenario(text, floor));
+      const SimulationResult res = Simulate(sys);
+      ASSERT_TRUE(res.ok) << res.failure;
+      EXPECT_LT(res.tipover_time, 0.0) << "table " << 3 + k;
+      double pitch = 0;
+      for (const TruthRecord& r : res.records) pitch = std::max(pitch, std::abs(r.pitch));
+      EXPECT_LT(pitch, 1.0 * M_PI / 180) << "table " << 3 + k;
+    }
+    const ExcavatorSystem sys(mat, ParseScenario(text, mat));
     const SimulationResult res = Simulate(sys);
     ASSERT_TRUE(res.ok) << res.failure;
     tip[k] = res.tipover_time;

@@ -52,6 +52,8 @@ ExcavatorModel HandModel() {
   m.undercarriage.track_length = 4;
   m.undercarriage.shoe_width = 0.5;
   m.undercarriage.gauge = 2;
+  m.ground.stiffness = 1e6;  // 17 um static sinkage under the hand model's 7 kg
+  m.ground.exponent = 1;
   m.hydraulics.supply_pressure = 2e7;
   m.hydraulics.tank_pressure = 1e5;
   m.hydraulics.relief_pressure = 3e7;

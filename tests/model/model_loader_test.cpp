@@ -34,6 +34,25 @@ const std::string& PaperText() {
   return text;
 }
 
+// The paper model with its ground block replaced by `block` (lines after "ground:").
+std::string WithGround(const std::string& block) {
+  const std::string& t = PaperText();
+  const auto a = t.find("\nground:");
+  const auto b = t.find("\n\n", a + 1);
+  return t.substr(0, a) + "\nground:\n" + block + (b == std::string::npos ? "" : t.substr(b + 1));
+}
+
+const char* const kBristle =
+    "  friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}\n";
+
+// The paper model on the elastic mat it had before grounds were named (the ground-key tests).
+const std::string& ElasticText() {
+  static const std::string text = WithGround(
+      "  type: elastic\n  stiffness: 1.0e8\n  exponent: 1.0\n  damping: 20.0\n" + std::string(kBristle));
+  return text;
+}
+
+
 // The message of the InputError that parsing `text` throws; a marker string otherwise, so that
 // a missing rejection or a wrong exception type fails the regex.
 std::string ErrorOf(const std::string& text) {
@@ -160,8 +179,8 @@ TEST(ModelLoader, RejectsInfInsideAList) {
 }
 
 TEST(ModelLoader, RejectsOverflowingNumber) {
-  const int line = FindLine(PaperText(), {"ground:", "  stiffness:"});
-  const std::string text = ReplaceInLine(PaperText(), line, "1.0e8", "2.1e999");
+  const int line = FindLine(ElasticText(), {"ground:", "  stiffness:"});
+  const std::string text = ReplaceInLine(ElasticText(), line, "1.0e8", "2.1e999");
   EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "expected a finite number.*"));
 }
 
@@ -349,8 +368,8 @@ TEST(ModelLoader, RejectsCushionsLongerThanTheStroke) {
 }
 
 TEST(ModelLoader, RejectsZeroGroundStiffness) {
-  const int line = FindLine(PaperText(), {"ground:", "  stiffness:"});
-  const std::string text = ReplaceInLine(PaperText(), line, "1.0e8", "0.0");
+  const int line = FindLine(ElasticText(), {"ground:", "  stiffness:"});
+  const std::string text = ReplaceInLine(ElasticText(), line, "1.0e8", "0.0");
   EXPECT_THAT(ErrorOf(text), At(line, "ground.stiffness", "must be positive, got 0.0"));
 }
 
@@ -405,9 +424,79 @@ TEST(ModelLoader, RejectsReliefBelowSupply) {
 }
 
 TEST(ModelLoader, RejectsGroundExponentOutOfRange) {
-  const int line = FindLine(PaperText(), {"ground:", "  exponent:"});
-  const std::string text = ReplaceInLine(PaperText(), line, "1.0", "0.5");
+  const int line = FindLine(ElasticText(), {"ground:", "  exponent:"});
+  const std::string text = ReplaceInLine(ElasticText(), line, "1.0", "0.5");
   EXPECT_THAT(ErrorOf(text), At(line, "ground.exponent", "must lie in \\[1, 3\\], got 0.5"));
+}
+
+TEST(ModelLoader, NamedGroundsLoad) {
+  const ExcavatorModel rigid = ParseModel(WithGround("  type: rigid\n" + std::string(kBristle)), kEdited);
+  EXPECT_EQ(rigid.ground.type, GroundType::kRigid);
+  // Rigid: 10 um static sinkage under the machine's weight on 2 x 0.2 x 0.04 m.
+  const double p = rigid.totalMass() * 9.80665 / (2 * 0.2 * 0.04);
+  EXPECT_NEAR(StaticSinkage(rigid.ground, p), kRigidStaticSinkage, 1e-15);
+  const ExcavatorModel soil = ParseModel(
+      WithGround("  type: soil\n  name: lete_sand\n  damping: 20.0\n"
+                 "  friction: {model: bristle, damping_time: 0.005}\n"), kEdited);
+  EXPECT_TRUE(soil.ground.plastic);
+  EXPECT_NEAR(soil.ground.stiffness, 102e3 / 0.04 + 5301e3, 1e-6);
+  EXPECT_NEAR(soil.ground.exponent, 0.79, 1e-15);
+  EXPECT_NEAR(soil.ground.friction.coefficient, std::tan(31.1 * M_PI / 180), 1e-12);
+  EXPECT_NEAR(soil.ground.friction.cohesion, 1.3e3, 1e-9);
+  EXPECT_NEAR(soil.ground.friction.stiction_length, 0.012, 1e-15);
+}
+
+TEST(ModelLoader, RejectsUnknownSoil) {
+  const std::string text = WithGround("  type: soil\n  name: quicksand\n  damping: 20.0\n"
+                                      "  friction: {model: bristle, damping_time: 0.005}\n");
+  const int line = FindLine(text, {"ground:", "  name:"});
+  EXPECT_THAT(ErrorOf(text), At(line, "ground.name", "unknown soil 'quicksand'; the soils are: dry_sand, .*"));
+}
+
+TEST(ModelLoader, RejectsBadBekkerParameters) {
+  const auto bekker = [](const std::string& k_c, const std::string& n) {
+    return WithGround("  type: bekker\n  k_c: " + k_c + "\n  k_phi: 5.0e6\n  n: " + n +
+                      "\n  cohesion: 1000\n  friction_angle_deg: 30\n  shear_modulus: 0.01\n"
+                      "  unloading_stiffness: 4.0e8\n  damping: 20\n"
+                      "  friction: {model: bristle, damping_time: 0.005}\n");
+  };
+  EXPECT_NO_THROW(ParseModel(bekker("1.0e5", "0.8"), kEdited));
+  const std::string neg = bekker("-1.0e5", "0.8");
+  EXPECT_THAT(ErrorOf(neg), At(FindLine(neg, {"ground:", "  k_c:"}), "ground.k_c", "must not be negative.*"));
+  const std::string zero = bekker("1.0e5", "0");
+  EXPECT_THAT(ErrorOf(zero), At(FindLine(zero, {"ground:", "  n:"}), "ground.n", "must be positive.*"));
+  const std::string big = bekker("1.0e5", "2.5");
+  EXPECT_THAT(ErrorOf(big), At(FindLine(big, {"ground:", "  n:"}), "ground.n", "must lie in \\(0, 2\\], got 2.5"));
+}
+
+// Ground values far outside the model's scale: the static sinkage under the machine's weight
+// must lie in 1 um .. 10 % of the track length (20 mm here).
+TEST(ModelLoader, RejectsGroundsWhoseStaticSinkageIsOutOfRange) {
+  for (const char* k : {"1.0e20", "1.0e-20", "1.0e6"}) {
+    const std::string text = WithGround("  type: elastic\n  stiffness: " + std::string(k) +
+                                        "\n  exponent: 1.0\n  damping: 20.0\n" + kBristle);
+    EXPECT_THAT(ErrorOf(text), At(FindLine(text, {"ground:", "  stiffness:"}), "ground.stiffness",
+                                  "static sinkage .* m under the machine's weight \\(mean pressure "
+                                  "21476.6 Pa\\) is outside 1e-06 .. 0.02 m \\(1 um .. 10 % of "
+                                  "the track length\\)"))
+        << k;
+  }
+  // Dry sand under 40 mm shoes: 20.3 mm, just past the bound.
+  const std::string sand = WithGround("  type: soil\n  name: dry_sand\n  damping: 20.0\n"
+                                      "  friction: {model: bristle, damping_time: 0.005}\n");
+  EXPECT_THAT(ErrorOf(sand), At(FindLine(sand, {"ground:", "  name:"}), "ground.name", "static sinkage 0.020.*"));
+}
+
+TEST(ModelLoader, RejectsBadContactKeys) {
+  const int line = FindLine(PaperText(), {"undercarriage:", "  contact_sections:"});
+  const std::string text = ReplaceInLine(PaperText(), line, "contact_sections: 1", "contact_sections: 0");
+  EXPECT_THAT(ErrorOf(text), At(line, "undercarriage.contact_sections", "must lie in \\[1, 1000\\].*"));
+  const int fl = FindLine(PaperText(), {"undercarriage:", "  contact_formulation:"});
+  const std::string f = ReplaceInLine(PaperText(), fl, "patch", "points");
+  EXPECT_THAT(ErrorOf(f), At(fl, "undercarriage.contact_formulation", "unknown value 'points'.*"));
+  const std::string fr = WithGround("  type: elastic\n  stiffness: 1.0e8\n  exponent: 1.0\n  damping: 20.0\n"
+                                    "  friction: {model: sticky, coefficient: 0.6}\n");
+  EXPECT_THAT(ErrorOf(fr), At(FindLine(fr, {"ground:", "  friction:"}), "ground.friction.model", "unknown value 'sticky'.*"));
 }
 
 TEST(ModelLoader, RejectsWrongKind) {

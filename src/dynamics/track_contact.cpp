@@ -1,0 +1,284 @@
+#include "dynamics/track_contact.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tiplab {
+namespace {
+
+using Point = Eigen::Vector2d;
+using Polygon = std::vector<Point>;
+
+// Gauss-Legendre rules on [0, 1]: m = 3 (exact to degree 5) and m = 5 (degree 9).
+struct Rule {
+  int m;
+  double x[5], w[5];
+};
+const Rule kGauss3{3,
+                   {0.5 - 0.5 * 0.7745966692414834, 0.5, 0.5 + 0.5 * 0.7745966692414834},
+                   {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0}};
+const Rule kGauss5{5,
+                   {0.5 - 0.5 * 0.9061798459386640, 0.5 - 0.5 * 0.5384693101056831, 0.5,
+                    0.5 + 0.5 * 0.5384693101056831, 0.5 + 0.5 * 0.9061798459386640},
+                   {0.5 * 0.2369268850561891, 0.5 * 0.4786286704993665, 0.5 * 0.5688888888888889,
+                    0.5 * 0.4786286704993665, 0.5 * 0.2369268850561891}};
+
+// Keeps the part of a convex polygon where c0 + cx x + cy y > 0 (Sutherland-Hodgman).
+Polygon Clip(const Polygon& in, double c0, double cx, double cy) {
+  Polygon out;
+  const std::size_t n = in.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = in[i];
+    const Point& b = in[(i + 1) % n];
+    const double fa = c0 + cx * a.x() + cy * a.y();
+    const double fb = c0 + cx * b.x() + cy * b.y();
+    if (fa > 0) out.push_back(a);
+    if ((fa > 0) != (fb > 0)) out.push_back(a + fa / (fa - fb) * (b - a));
+  }
+  return out;
+}
+
+double PolygonArea(const Polygon& p) {
+  double a = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Point& u = p[i];
+    const Point& v = p[(i + 1) % p.size()];
+    a += u.x() * v.y() - v.x() * u.y();
+  }
+  return 0.5 * std::abs(a);
+}
+
+// Integrates f(x, y) over a convex polygon: a fan of triangles from vertex 0, each mapped from
+// the unit square by the collapsed (Duffy) map P = A + s (B - A) + s t (C - B), |J| = 2 A_T s.
+template <class F>
+void IntegratePolygon(const Polygon& p, const Rule& r, F&& f) {
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Point& a = p[0];
+    const Point ab = p[i] - a, bc = p[i + 1] - p[i];
+    const double two_area = std::abs(ab.x() * bc.y() - ab.y() * bc.x());
+    if (two_area == 0) continue;
+    for (int is = 0; is < r.m; ++is) {
+      const double s = r.x[is];
+      for (int it = 0; it < r.m; ++it) {
+        const double t = r.x[it];
+        const Point q = a + s * ab + s * t * bc;
+        f(q.x(), q.y(), r.w[is] * r.w[it] * two_area * s);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TrackContact::TrackContact(const Undercarriage& uc, const GroundParams& g,
+                           const ContactSwitches& sw)
+    : length_(uc.track_length), width_(uc.shoe_width), gauge_(uc.gauge),
+      rows_(uc.contact_points_along), across_(uc.contact_points_across),
+      sections_(uc.contact_sections), patch_(uc.contact_formulation != "grid"), sw_(sw),
+      law_(MakeContactLaw(g, sw)), friction_(g.friction) {
+  // Trapezoidal grid (also the readout points of the patch): points on the rectangle's edges
+  // carry half (corners a quarter) of an interior point's area.
+  const int nx = rows_, ny = across_;
+  for (int track = 0; track < 2; ++track) {
+    const double yc = (track == 0 ? -0.5 : 0.5) * gauge_;
+    for (int i = 0; i < nx; ++i) {
+      const double x = -0.5 * length_ + length_ * i / (nx - 1);
+      const double wx = length_ / (nx - 1) * (i == 0 || i == nx - 1 ? 0.5 : 1.0);
+      for (int k = 0; k < ny; ++k) {
+        double yk = yc, wy = width_;
+        if (ny > 1) {
+          yk = yc - 0.5 * width_ + width_ * k / (ny - 1);
+          wy = width_ / (ny - 1) * (k == 0 || k == ny - 1 ? 0.5 : 1.0);
+        }
+        grid_[track].push_back(GridPoint{x, yk, wx * wy});
+      }
+    }
+  }
+  const int nodes = patch_ ? sections_ + 1 : rows_;
+  for (int i = 0; i < nodes; ++i) node_x_.push_back(-0.5 * length_ + length_ * i / (nodes - 1));
+}
+
+void TrackContact::sinkageFields(const UndercarriageMotion& m, Affine* d, Affine* dr) const {
+  // A point (x, y) of U's track plane is at r = R (x, y, 0) from U's origin; d = -z_W and
+  // d' = -(v_o + w x r)_z, with (w x r)_z = w_x r_y - w_y r_x.
+  const Eigen::Matrix3d& r = m.R_WU;
+  d->c0 = -m.p_WUo.z();
+  d->cx = -r(2, 0);
+  d->cy = -r(2, 1);
+  const Eigen::Vector3d& w = m.w_WU;
+  dr->c0 = -m.v_WUo.z();
+  dr->cx = -w.x() * r(1, 0) + w.y() * r(0, 0);
+  dr->cy = -w.x() * r(1, 1) + w.y() * r(0, 1);
+}
+
+double TrackContact::memoryAt(int track, double x, const double* mem) const {
+  if (mem == nullptr) return 0.0;
+  const int n = static_cast<int>(node_x_.size());
+  const double* z = mem + track * n;
+  const double u = (x - node_x_[0]) / (node_x_[n - 1] - node_x_[0]) * (n - 1);
+  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, n - 2);
+  const double f = std::clamp(u - i, 0.0, 1.0);
+  return kMemoryScale * ((1.0 - f) * z[i] + f * z[i + 1]);
+}
+
+TrackContact::Moments TrackContact::integratePatch(int track, const Affine& d, const Affine& dr,
+                                                   const double* mem) const {
+  Moments mo;
+  const double yc = (track == 0 ? -0.5 : 0.5) * gauge_;
+  const double y0 = yc - 0.5 * width_, y1 = yc + 0.5 * width_;
+  const double c = law_->damping();
+  const Rule& rule = law_->isLinear() ? kGauss3 : kGauss5;
+  for (int j = 0; j < sections_; ++j) {
+    const double x0 = -0.5 * length_ + length_ * j / sections_;
+    const double x1 = -0.5 * length_ + length_ * (j + 1) / sections_;
+    Polygon p = Clip({Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)}, d.c0, d.cx, d.cy);
+    if (c > 0 && p.size() >= 3) {
+      p = Clip(p, 1.0 + 1.5 * c * dr.c0, 1.5 * c * dr.cx, 1.5 * c * dr.cy);
+    }
+    if (p.size() < 3) continue;
+    mo.area += PolygonArea(p);
+    for (const Point& v : p) {
+      mo.x_min = std::min(mo.x_min, v.x());
+      mo.x_max = std::max(mo.x_max, v.x());
+    }
+    IntegratePolygon(p, rule, [&](double x, double y, double w) {
+      const double pr = w * law_->pressure(d.at(x, y), dr.at(x, y), memoryAt(track, x, mem));
+      mo.p += pr;
+      mo.px += pr * x;
+      mo.py += pr * y;
+    });
+  }
+  return mo;
+}
+
+TrackContact::Moments TrackContact::sumGrid(int track, const Affine& d, const Affine& dr,
+                                            const double* mem) const {
+  Moments mo;
+  for (const GridPoint& g : grid_[track]) {
+    const double pr = law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(track, g.x, mem));
+    if (!(pr > 0)) continue;
+    mo.p += pr * g.area;
+    mo.px += pr * g.area * g.x;
+    mo.py += pr * g.area * g.y;
+    mo.area += g.area;
+    mo.x_min = std::min(mo.x_min, g.x);
+    mo.x_max = std::max(mo.x_max, g.x);
+  }
+  return mo;
+}
+
+ContactWrench TrackContact::calcWrench(const UndercarriageMotion& m, const double* z) const {
+  Affine d, dr;
+  sinkageFields(m, &d, &dr);
+  const double* mem = memoryCount() > 0 ? z : nullptr;
+  const double* bristle = frictionCount() > 0 ? z + memoryCount() : nullptr;
+  ContactWrench w;
+  for (int k = 0; k < 2; ++k) {
+    const Moments mo = patch_ ? integratePatch(k, d, dr, mem) : sumGrid(k, d, dr, mem);
+    TrackLoad& t = w.track[k];
+    t.normal = mo.p;
+    t.cop_U = mo.p > 0 ? Eigen::Vector2d(mo.px / mo.p, mo.py / mo.p)
+                       : Eigen::Vector2d(0.0, (k == 0 ? -0.5 : 0.5) * gauge_);
+    t.loaded_area = mo.p > 0 ? mo.area : 0.0;
+    t.x_min = mo.p > 0 ? mo.x_min : 0.0;
+    t.x_max = mo.p > 0 ? mo.x_max : 0.0;
+    // The normal load and the friction act at U's point under the track's centre of pressure.
+    const Eigen::Vector3d r = m.R_WU * Eigen::Vector3d(t.cop_U.x(), t.cop_U.y(), 0.0);
+    const Eigen::Vector3d v = m.v_WUo + m.w_WU.cross(r);
+    t.slip_W = v.head<2>();
+    if (sw_.friction) {
+      const double cap = friction_.capacity(t.normal, t.loaded_area);
+      t.friction_W = friction_.force(cap, t.slip_W, bristle ? bristle + 2 * k : nullptr);
+    }
+    const Eigen::Vector3d f(t.friction_W.x(), t.friction_W.y(), t.normal);
+    w.f_W += f;
+    w.m_Uo_W += r.cross(f);
+  }
+  return w;
+}
+
+void TrackContact::calcRates(const UndercarriageMotion& m, const ContactWrench& w,
+                             const double* z, double* zdot) const {
+  const int nm = memoryCount();
+  if (nm > 0) {
+    Affine d, dr;
+    sinkageFields(m, &d, &dr);
+    const int n = static_cast<int>(node_x_.size());
+    for (int k = 0; k < 2; ++k) {
+      const double yc = (k == 0 ? -0.5 : 0.5) * gauge_;
+      for (int i = 0; i < n; ++i) {
+        const double dd = d.at(node_x_[i], yc), rate = dr.at(node_x_[i], yc);
+        // Plastic loading moves the largest sinkage with the track; elastic states keep it.
+        zdot[k * n + i] = dd >= kMemoryScale * z[k * n + i] && rate > 0 ? rate / kMemoryScale : 0.0;
+      }
+    }
+  }
+  if (frictionCount() > 0) {
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector2d r = friction_.rate(w.track[k].slip_W, z + nm + 2 * k);
+      zdot[nm + 2 * k] = r.x();
+      zdot[nm + 2 * k + 1] = r.y();
+    }
+  }
+}
+
+void TrackContact::initialStates(const UndercarriageMotion& m, double* z) const {
+  Affine d, dr;
+  sinkageFields(m, &d, &dr);
+  const int n = static_cast<int>(node_x_.size());
+  for (int k = 0; k < 2 && memoryCount() > 0; ++k) {
+    const double yc = (k == 0 ? -0.5 : 0.5) * gauge_;
+    for (int i = 0; i < n; ++i) z[k * n + i] = std::max(0.0, d.at(node_x_[i], yc)) / kMemoryScale;
+  }
+  for (int i = 0; i < frictionCount(); ++i) z[memoryCount() + i] = 0.0;
+}
+
+double TrackContact::calcEnergy(const UndercarriageMotion& m) const {
+  if (law_->hasMemory()) return 0.0;
+  Affine d, dr;
+  sinkageFields(m, &d, &dr);
+  double e = 0;
+  for (int k = 0; k < 2; ++k) {
+    if (!patch_) {
+      for (const GridPoint& g : grid_[k]) e += g.area * law_->energyDensity(d.at(g.x, g.y));
+      continue;
+    }
+    const double yc = (k == 0 ? -0.5 : 0.5) * gauge_;
+    const double y0 = yc - 0.5 * width_, y1 = yc + 0.5 * width_;
+    for (int j = 0; j < sections_; ++j) {
+      const double x0 = -0.5 * length_ + length_ * j / sections_;
+      const double x1 = -0.5 * length_ + length_ * (j + 1) / sections_;
+      const Polygon p =
+          Clip({Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)}, d.c0, d.cx, d.cy);
+      if (p.size() < 3) continue;
+      IntegratePolygon(p, law_->isLinear() ? kGauss3 : kGauss5, [&](double x, double y, double w) {
+        e += w * law_->energyDensity(d.at(x, y));
+      });
+    }
+  }
+  return e;
+}
+
+ContactReadout TrackContact::readout(const UndercarriageMotion& m, const double* z) const {
+  Affine d, dr;
+  sinkageFields(m, &d, &dr);
+  const double* mem = memoryCount() > 0 ? z : nullptr;
+  ContactReadout out;
+  for (int k = 0; k < 2; ++k) {
+    for (std::size_t i = 0; i < grid_[k].size(); ++i) {
+      const GridPoint& g = grid_[k][i];
+      if (!(law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(k, g.x, mem)) > 0)) continue;
+      ++out.points_in_contact;
+      const int row = static_cast<int>(i) / across_;
+      if (out.first_loaded_row < 0 || row < out.first_loaded_row) out.first_loaded_row = row;
+      out.last_loaded_row = std::max(out.last_loaded_row, row);
+    }
+  }
+  return out;
+}
+
+double TrackContact::staticSinkage(double weight) const {
+  return law_->staticSinkage(weight / (2.0 * length_ * width_));
+}
+
+}  // namespace tiplab

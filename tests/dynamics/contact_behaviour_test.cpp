@@ -1,0 +1,113 @@
+// The track contact in the full simulation: refinement of the contact on a paper case (CoP and
+// tip time), and creep on a slope with the bristle and the regularised friction.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dynamics/simulate.h"
+#include "dynamics_test_util.h"
+
+namespace tiplab {
+namespace {
+
+ExcavatorModel PaperWith(const std::string& ground, const std::string& formulation, int rows,
+                         int sections) {
+  return testing::PaperWithGround(ground, formulation, rows, sections);
+}
+
+const char* const kElastic15 =
+    "{type: elastic, stiffness: 1.5e8, exponent: 1.0, damping: 20.0, friction: {model: "
+    "regularised, coefficient: 0.6, transition_velocity: 0.005}}";
+
+std::string Table4Kinematic() {
+  return "name: t4\nduration: 2.1\nsettle_time: 1.0\noutput_rate: 1000\ndrive: kinematic\n"
+         "integrator: {method: rk_merson, accuracy: 1.0e-6}\n"
+         "posture: {strokes: [0.020, 0.025, 0.020], swing_deg: 0}\ncommands:\n"
+         "  boom: {type: sinusoid, amplitude: 0.160, frequency: 1.0, phase_deg: 0}\n"
+         "  arm: {type: sinusoid, amplitude: 0.125, frequency: 1.0, phase_deg: 0}\n"
+         "  bucket: {type: sinusoid, amplitude: 0.030, frequency: 1.0, phase_deg: 0}\n"
+         "swing: {amplitude_deg: 0, frequency: 0}\n"
+         "ground: {slope_pitch_deg: 0, slope_roll_deg: 0, friction: true, damping: true}\n"
+         "payload: {mass: 0, com: [0, 0, 0]}\n";
+}
+
+SimulationResult RunCase(const ExcavatorModel& m, const std::string& scenario) {
+  const Scenario sc = testing::ParseScenario(scenario, m);
+  const ExcavatorSystem sys(m, sc);
+  return Simulate(sys);
+}
+
+// Max CoP (U) distance between two runs over the records where both are within 10 deg of level
+// (past that the tip-over itself dominates) [m].
+double MaxCopDifference(const SimulationResult& a, const SimulationResult& b) {
+  double worst = 0;
+  const std::size_t n = std::min(a.records.size(), b.records.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const TruthRecord &ra = a.records[i], &rb = b.records[i];
+    if (std::abs(ra.pitch) > 0.1745 || std::abs(rb.pitch) > 0.1745) continue;
+    worst = std::max(worst, (ra.cop_U - rb.cop_U).norm());
+  }
+  return worst;
+}
+
+// Table 4 in the kinematic drive on a 1.5e8 Pa/m mat: the point grid converges to the patch
+// integral (second order: the difference falls by about 4 per doubling of rows), the patch
+// does not change when split into sections (the linear law is integrated exactly), and the
+// tip time of the finest grid is the patch's.
+TEST(ContactBehaviour, GridRefinementConvergesToThePatchOnAPaperCase) {
+  const SimulationResult patch = RunCase(PaperWith(kElastic15, "patch", 20, 1), Table4Kinematic());
+  const SimulationResult split = RunCase(PaperWith(kElastic15, "patch", 20, 5), Table4Kinematic());
+  const SimulationResult g80 = RunCase(PaperWith(kElastic15, "grid", 80, 1), Table4Kinematic());
+  const SimulationResult g160 = RunCase(PaperWith(kElastic15, "grid", 160, 1), Table4Kinematic());
+  for (const SimulationResult* r : {&patch, &split, &g80, &g160}) ASSERT_TRUE(r->ok) << r->failure;
+  ASSERT_GT(patch.tipover_time, 0.0);
+  // Splitting an exact integral: rounding, amplified by the integrator's step choices.
+  EXPECT_LT(MaxCopDifference(patch, split), 1e-7);
+  EXPECT_NEAR(split.tipover_time, patch.tipover_time, 1.5e-3);
+  const double e80 = MaxCopDifference(g80, patch), e160 = MaxCopDifference(g160, patch);
+  EXPECT_LT(e160, 0.5 * e80) << "grid 80: " << e80 << " m, grid 160: " << e160 << " m";
+  EXPECT_NEAR(g160.tipover_time, patch.tipover_time, 2.5e-3);
+}
+
+std::string Slope(const std::string& drive) {
+  return "name: creep\nduration: 2.0\nsettle_time: 0.5\noutput_rate: 100\ndrive: " + drive +
+         "\nintegrator: {method: rk_merson, accuracy: 1.0e-6}\n"
+         "posture: {strokes: [0.020, 0.025, 0.020], swing_deg: 0}\ncommands:\n"
+         "  boom: {type: hold}\n  arm: {type: hold}\n  bucket: {type: hold}\n"
+         "swing: {amplitude_deg: 0, frequency: 0}\n"
+         "ground: {slope_pitch_deg: -10, slope_roll_deg: 0, friction: true, damping: true}\n"
+         "payload: {mass: 0, com: [0, 0, 0]}\n";
+}
+
+// Mean speed of U's origin along the slope over the last second [m/s].
+double CreepSpeed(const SimulationResult& r) {
+  const TruthRecord* first = nullptr;
+  for (const TruthRecord& x : r.records) {
+    if (x.t >= 1.0 && first == nullptr) first = &x;
+  }
+  const TruthRecord& last = r.records.back();
+  return (last.u_origin_W - first->u_origin_W).norm() / (last.t - first->t);
+}
+
+// The machine holding still on a 10 deg slope (facing uphill; facing downhill the scale
+// machine's static CoP is within 10 mm of its front edge): the bristle friction holds it
+// (< 0.1 mm/s), the regularised law creeps at v_s F / sqrt(cap^2 - F^2), about 1.5 mm/s.
+TEST(ContactBehaviour, BristleFrictionHoldsOnATenDegreeSlope) {
+  const std::string bristle =
+      "{type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: "
+      "bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}";
+  const std::string regularised =
+      "{type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: "
+      "regularised, coefficient: 0.6, transition_velocity: 0.005}}";
+  const SimulationResult held = RunCase(PaperWith(bristle, "patch", 20, 1), Slope("kinematic"));
+  const SimulationResult crept = RunCase(PaperWith(regularised, "patch", 20, 1), Slope("kinematic"));
+  ASSERT_TRUE(held.ok) << held.failure;
+  ASSERT_TRUE(crept.ok) << crept.failure;
+  EXPECT_LT(CreepSpeed(held), 1e-4);
+  const double expected = 0.005 * std::tan(10 * M_PI / 180) /
+                          std::sqrt(0.36 - std::pow(std::tan(10 * M_PI / 180), 2));
+  EXPECT_NEAR(CreepSpeed(crept), expected, 0.1 * expected);
+}
+
+}  // namespace
+}  // namespace tiplab
