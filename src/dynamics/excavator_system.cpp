@@ -244,7 +244,7 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
   }
 
   SimTK::Real calcPotentialEnergy(const State& s) const override {
-    return sys_.contact().calcEnergy(sys_.undercarriageMotion(s));
+    return sys_.contact().calcEnergy(sys_.undercarriageMotion(s), states(s));
   }
 
   bool dependsOnlyOnPositions() const override { return false; }

@@ -233,11 +233,19 @@ void TrackContact::initialStates(const UndercarriageMotion& m, double* z) const 
   for (int i = 0; i < frictionCount(); ++i) z[memoryCount() + i] = 0.0;
 }
 
-double TrackContact::calcEnergy(const UndercarriageMotion& m) const {
-  if (law_->hasMemory()) return 0.0;
+double TrackContact::calcEnergy(const UndercarriageMotion& m, const double* z) const {
+  double e = 0;
+  if (z != nullptr && frictionCount() > 0) {
+    const ContactWrench w = calcWrench(m, z);
+    for (int k = 0; k < 2; ++k) {
+      const double* b = z + memoryCount() + 2 * k;
+      e += friction_.capacity(w.track[k].normal, w.track[k].loaded_area) *
+           (b[0] * b[0] + b[1] * b[1]) / (2.0 * friction_.stictionLength());
+    }
+  }
+  if (law_->hasMemory()) return e;
   Affine d, dr;
   sinkageFields(m, &d, &dr);
-  double e = 0;
   for (int k = 0; k < 2; ++k) {
     if (!patch_) {
       for (const GridPoint& g : grid_[k]) e += g.area * law_->energyDensity(d.at(g.x, g.y));

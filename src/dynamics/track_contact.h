@@ -86,8 +86,10 @@ class TrackContact {
                  double* zdot) const;
   // Initial states at a pose: memories at the present sinkage, bristles relaxed.
   void initialStates(const UndercarriageMotion& m, double* z) const;
-  // Elastic energy stored in the ground [J] (laws with memory: 0).
-  double calcEnergy(const UndercarriageMotion& m) const;
+  // Elastic energy stored in the ground [J] (laws with memory: 0), plus that of the bristles,
+  // capacity |z|^2 / (2 s0) per track when z is given (not a potential: the capacity follows
+  // the normal load, so loading a deflected bristle adds energy without work).
+  double calcEnergy(const UndercarriageMotion& m, const double* z = nullptr) const;
   ContactReadout readout(const UndercarriageMotion& m, const double* z) const;
 
   const ContactLaw& law() const { return *law_; }

@@ -20,6 +20,7 @@ namespace tiplab {
 class TrackFriction {
  public:
   explicit TrackFriction(const FrictionParams& f) : f_(f) {}
+  double stictionLength() const { return f_.stiction_length; }
   int statesPerTrack() const { return f_.model == FrictionModel::kBristle ? 2 : 0; }
   // Friction capacity [N] for a normal load [N] on a loaded area [m^2].
   double capacity(double normal, double area) const {

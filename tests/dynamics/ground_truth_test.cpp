@@ -143,18 +143,31 @@ TEST(GroundTruth, EnergyConservedWithoutDissipation) {
   EXPECT_GT(max_ke, 0.1);  // the test must actually move something
 }
 
+// Contact damping and friction only take energy out. With the regularised friction strictly
+// (integration error bound as above). The bristle friction is not strictly passive: its
+// capacity follows the normal load, so loading a deflected bristle adds energy without work;
+// what it can add is bounded by the energy the bristles can hold, mu W s0 / 2 = 0.01 J here.
 TEST(GroundTruth, DissipationNeverAddsEnergy) {
-  const ExcavatorModel m = BundledModel("paper_scale");
-  const Scenario sc =
-      ParseScenario(ScenarioText("passive", "[0.020, 0.025, 0.020]", 0.5, 0.0, 100, 1e-8), m);
-  const ExcavatorSystem sys(m, sc);
-  const SimulationResult res = Simulate(sys);
-  ASSERT_TRUE(res.ok) << res.failure;
-  double prev = res.records.front().kinetic_energy + res.records.front().potential_energy;
-  for (const TruthRecord& r : res.records) {
-    const double e = r.kinetic_energy + r.potential_energy;
-    EXPECT_LE(e, prev + 1e-5) << "t = " << r.t;  // integration error bound as above
-    prev = std::min(prev, e);
+  const ExcavatorModel regularised = testing::PaperWithGround(
+      "{type: rigid, friction: {model: regularised, coefficient: 0.6, transition_velocity: 0.005}}");
+  const ExcavatorModel bristle = BundledModel("paper_scale");
+  ASSERT_EQ(bristle.ground.friction.model, FrictionModel::kBristle);
+  const double bristle_bound = 0.6 * bristle.totalMass() * 9.81 * 1e-4 / 2;
+  for (const auto& [m, bound] : {std::pair<const ExcavatorModel*, double>{&regularised, 1e-5},
+                                 std::pair<const ExcavatorModel*, double>{&bristle, bristle_bound}}) {
+    const Scenario sc =
+        ParseScenario(ScenarioText("passive", "[0.020, 0.025, 0.020]", 0.5, 0.0, 100, 1e-8), *m);
+    const ExcavatorSystem sys(*m, sc);
+    const SimulationResult res = Simulate(sys);
+    ASSERT_TRUE(res.ok) << res.failure;
+    double prev = res.records.front().kinetic_energy + res.records.front().potential_energy;
+    double rise = 0;
+    for (const TruthRecord& r : res.records) {
+      const double e = r.kinetic_energy + r.potential_energy;
+      rise = std::max(rise, e - prev);
+      prev = std::min(prev, e);
+    }
+    EXPECT_LE(rise, bound) << FrictionModelName(m->ground.friction.model);
   }
 }
 

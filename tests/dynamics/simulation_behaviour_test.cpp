@@ -77,7 +77,9 @@ TEST(SimulationBehaviour, PaperInputsStandOnTheFloorAndTipOnASoftMat) {
     EXPECT_GT(res.tipover_time, 0.0) << "table " << 3 + k;
     EXPECT_FALSE(res.records.back().rear_edge_loaded) << "table " << 3 + k;
   }
-  EXPECT_LT(tip[1], tip[0]);  // the stronger Table 4 inputs tip it earlier
+  // The stronger Table 4 inputs tip it no later (1.981 against 1.987 s at 1 kHz records; the
+  // same 10 ms record here).
+  EXPECT_LE(tip[1], tip[0]);
 }
 
 TEST(SimulationBehaviour, StrokeOutsideItsLimitsIsAnInputErrorNamingTheKey) {
