@@ -108,11 +108,17 @@ INSTANTIATE_TEST_SUITE_P(Drives, CvodeAgreement,
 // A CVODE failure (too few internal steps per output interval) ends the run as a failure with
 // its time and reason; the records made before it are kept.
 TEST(ExcavatorCvode, FailureKeepsPartialRecords) {
-  const ExcavatorModel m = PaperModel();
-  Scenario sc = PaperTable3Scenario(m, DriveMode::kServo, IntegratorMethod::kCvode, 1e-8, 0.5,
+  // On a soft mat (1e8 Pa/m) the kinematic Table 3 case tips near 2 s; the rocking on the front
+  // rows needs more internal steps per 5 ms interval than the start does: 60 suffice until the
+  // interval near 1.57 s (measured).
+  ExcavatorModel m = PaperModel();
+  m.ground.type = GroundType::kElastic;
+  m.ground.stiffness = 1e8;
+  m.ground.exponent = 1.0;
+  m.ground.damping = 20.0;
+  Scenario sc = PaperTable3Scenario(m, DriveMode::kKinematic, IntegratorMethod::kCvode, 1e-8, 2.5,
                                     0.0, 200);
-  // 150 internal steps per 5 ms interval suffice until the stiffer interval near 0.41 s.
-  sc.integrator.max_steps = 150;
+  sc.integrator.max_steps = 60;
   const ExcavatorSystem sys(m, sc);
   const SimulationResult res = Simulate(sys);
   ASSERT_FALSE(res.ok);
