@@ -91,6 +91,7 @@ TrackContact::TrackContact(const Undercarriage& uc, const GroundParams& g,
           wy = width_ / (ny - 1) * (k == 0 || k == ny - 1 ? 0.5 : 1.0);
         }
         grid_[track].push_back(GridPoint{x, yk, wx * wy});
+        readout_points_.push_back(ReadoutPoint{x, yk, wx * wy, track, i});
       }
     }
   }
@@ -275,7 +276,9 @@ ContactReadout TrackContact::readout(const UndercarriageMotion& m, const double*
   for (int k = 0; k < 2; ++k) {
     for (std::size_t i = 0; i < grid_[k].size(); ++i) {
       const GridPoint& g = grid_[k][i];
-      if (!(law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(k, g.x, mem)) > 0)) continue;
+      const double p = law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(k, g.x, mem));
+      out.point_normal.push_back(p * g.area);
+      if (!(p > 0)) continue;
       ++out.points_in_contact;
       const int row = static_cast<int>(i) / across_;
       if (out.first_loaded_row < 0 || row < out.first_loaded_row) out.first_loaded_row = row;

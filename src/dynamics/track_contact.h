@@ -62,10 +62,22 @@ struct ContactWrench {
   Eigen::Vector3d m_Uo_W = Eigen::Vector3d::Zero();  // its moment about U's origin, in W [N m]
 };
 
-// Which readout points carry load (the rows of the truth records).
+// A point of the readout grid (contact_points_along x contact_points_across per track; in the
+// grid formulation the contact points themselves), fixed on U.
+struct ReadoutPoint {
+  double x = 0, y = 0;  // in U's track plane [m]
+  double area = 0;      // tributary area [m^2]
+  int track = 0;        // 0 right, 1 left
+  int row = 0;          // 0 rear .. rows-1 front
+};
+
+// Which readout points carry load (the rows of the truth records), and the sampled normal load
+// pressure x tributary area at each point [N], in readoutPoints() order (in the grid
+// formulation these are the contact forces themselves; for the patch a sampled picture of it).
 struct ContactReadout {
   int points_in_contact = 0;
   int first_loaded_row = -1, last_loaded_row = -1;  // 0 rear .. rows-1 front; -1 none
+  std::vector<double> point_normal;
 };
 
 class TrackContact {
@@ -92,6 +104,7 @@ class TrackContact {
   double calcEnergy(const UndercarriageMotion& m, const double* z = nullptr) const;
   ContactReadout readout(const UndercarriageMotion& m, const double* z) const;
 
+  const std::vector<ReadoutPoint>& readoutPoints() const { return readout_points_; }
   const ContactLaw& law() const { return *law_; }
   int rows() const { return rows_; }
   // Sinkage under the machine's weight spread evenly on both tracks [m].
@@ -122,6 +135,7 @@ class TrackContact {
     double x, y, area;
   };
   std::array<std::vector<GridPoint>, 2> grid_;
+  std::vector<ReadoutPoint> readout_points_;  // both tracks, track-major
 };
 
 }  // namespace tiplab

@@ -131,6 +131,26 @@ TEST(TrackContact, PatchIntegralMatchesAVeryFineGrid) {
   }
 }
 
+// The readout of the grid formulation is its contact forces: the sampled normal loads sum to
+// each track's normal force, and the loaded rows are those with a positive load.
+TEST(TrackContact, GridReadoutIsTheGridsNormalLoad) {
+  const TrackContact grid(ScaleTracks("grid", 20, 2, 1), Elastic(1e8, 1.0, 20.0), ContactSwitches{});
+  const UndercarriageMotion m = Tilted(0.004, 0.001, -1.5e-4, Eigen::Vector3d::Zero(), 0.0);
+  const ContactWrench w = grid.calcWrench(m, nullptr);
+  const ContactReadout r = grid.readout(m, nullptr);
+  ASSERT_EQ(r.point_normal.size(), grid.readoutPoints().size());
+  double sum[2] = {0, 0};
+  int first = -1;
+  for (std::size_t i = 0; i < r.point_normal.size(); ++i) {
+    const ReadoutPoint& p = grid.readoutPoints()[i];
+    sum[p.track] += r.point_normal[i];
+    if (r.point_normal[i] > 0 && (first < 0 || p.row < first)) first = p.row;
+  }
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(sum[k], w.track[k].normal, 1e-12 * w.track[k].normal);
+  EXPECT_EQ(first, r.first_loaded_row);
+  EXPECT_GT(first, 0);  // the pose lifts the rear rows
+}
+
 // A linear law is integrated exactly: splitting each track into sections changes nothing but
 // rounding.
 TEST(TrackContact, LinearPatchIsExactWithOneSection) {
