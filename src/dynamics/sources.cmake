@@ -6,16 +6,20 @@ target_sources(tiplab PRIVATE
   dynamics/cylinder_force.cpp
   dynamics/drive_registry.cpp
   dynamics/excavator_system.cpp
+  dynamics/hunt_crossley_law.cpp
   dynamics/hydraulic_cylinder.cpp
   dynamics/hydraulic_drive.cpp
   dynamics/kinematic_drive.cpp
   dynamics/passive_drive.cpp
   dynamics/point_load_force.cpp
+  dynamics/plastic_soil_law.cpp
   dynamics/scenario.cpp
   dynamics/servo_drive.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp
   dynamics/tip_events.cpp
+  dynamics/track_contact.cpp
+  dynamics/track_friction.cpp
   dynamics/truth_record.cpp
 )
 # tiplab_sundials (CVODE for integrator.method: cvode) is symbol-isolated from Simbody
