@@ -138,8 +138,8 @@ const std::string kTwoGrounds =
     "  axes:\n"
     "    - name: ground\n"
     "      values:\n"
-    "        - {label: a, set: {model.ground.stiffness: 1.0e8}}\n"
-    "        - {label: b, set: {model.ground.stiffness: 2.0e8}}\n";
+    "        - {label: a, set: {model.ground: {type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}\n"
+    "        - {label: b, set: {model.ground: {type: elastic, stiffness: 2.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}\n";
 
 // Writes a variant of the tiny experiment with one replacement and returns its path.
 std::string Variant(const fs::path& root, const std::string& from, const std::string& to) {
@@ -176,7 +176,7 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
       {"sweep:", kTwoGrounds + "  max_cases: 20\nsweep:",
        "variant.yaml:26:3: conditions: the condition matrix has more than max_cases = 20 cases "
        "(2 conditions x 12 cases each)"},
-      {"sweep:", kTwoGrounds + "        - {label: b, set: {model.ground.stiffness: 3.0e8}}\nsweep:",
+      {"sweep:", kTwoGrounds + "        - {label: b, set: {model.ground: {type: elastic, stiffness: 3.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}\nsweep:",
        "conditions.axes[0].values[2]: condition value 'b' used twice on axis 'ground'"},
   };
   for (const Case& c : cases) {
