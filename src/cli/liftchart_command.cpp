@@ -17,6 +17,8 @@
 #include "common/build_info.h"
 #include "common/input_error.h"
 #include "experiments/output_files.h"
+#include "common/yaml_reader.h"
+#include "model/ground_params.h"
 #include "model/model_loader.h"
 
 namespace tiplab::cli {
@@ -45,6 +47,47 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
+// The model with its ground replaced by a named one: `rigid`, `elastic:<stiffness in Pa/m>` or a
+// soil of the Bekker-Wong table (docs/model.md, "Grounds"), loaded and checked as a model file.
+ExcavatorModel WithGround(const std::string& model_file, const std::string& ground) {
+  YAML::Node root = ParseYamlString(ReadText(model_file), model_file).node();
+  YAML::Node g(YAML::NodeType::Map);
+  YAML::Node friction(YAML::NodeType::Map);
+  friction["model"] = "bristle";
+  friction["damping_time"] = 0.005;
+  if (ground == "rigid" || ground.rfind("elastic:", 0) == 0) {
+    friction["coefficient"] = 0.6;
+    friction["stiction_length"] = 1.0e-4;
+  }
+  if (ground == "rigid") {
+    g["type"] = "rigid";
+  } else if (ground.rfind("elastic:", 0) == 0) {
+    char* end = nullptr;
+    const std::string value = ground.substr(8);
+    const double k = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(k) || k <= 0) {
+      throw InputError("--ground " + ground + ": elastic:<stiffness> needs a positive stiffness in Pa/m");
+    }
+    g["type"] = "elastic";
+    g["stiffness"] = k;
+    g["exponent"] = 1.0;
+    g["damping"] = 20.0;
+  } else if (FindSoil(ground) != nullptr) {
+    g["type"] = "soil";
+    g["name"] = ground;
+    g["damping"] = 20.0;
+  } else {
+    throw InputError("--ground " + ground + ": unknown ground (rigid, elastic:<Pa/m>, or a soil: " +
+                     SoilNames() + ")");
+  }
+  g["friction"] = friction;
+  root["ground"] = g;
+  YAML::Emitter out;
+  out << root;
+  const std::string name = model_file + " (ground " + ground + ")";
+  return ReadModelNode(ParseYamlString(out.c_str(), name));
+}
+
 }  // namespace
 
 Action AddLiftChartCommand(CLI::App& app) {
@@ -53,6 +96,7 @@ Action AddLiftChartCommand(CLI::App& app) {
   struct Opts {
     std::string model, out;
     std::vector<double> radii, heights;
+    std::string ground;
     bool with_bucket = false, plots = true, verify = false;
     double verify_duration = LiftVerificationOptions{}.duration;
   };
@@ -62,6 +106,9 @@ Action AddLiftChartCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--radii", o->radii, "load-point radii from the swing axis [m] (default: the reach in round steps)");
   cmd->add_option("--heights", o->heights, "load-point heights above the ground [m] (default: the reach in round steps)");
+  cmd->add_option("--ground", o->ground,
+                  "replace the model's ground: rigid, elastic:<Pa/m> or a soil name (the chart "
+                  "is static; the ground acts in --verify)");
   cmd->add_flag("--with-bucket", o->with_bucket, "keep the bucket on (its mass counts); default removed");
   cmd->add_flag("!--no-plots", o->plots, "skip the plot");
   cmd->add_flag("--verify", o->verify,
@@ -74,7 +121,7 @@ Action AddLiftChartCommand(CLI::App& app) {
       if (o->out.empty()) throw InputError("--out: an output folder is required (got an empty path)");
       if (cmd->count("--radii")) CheckAxis("--radii", o->radii, true);
       if (cmd->count("--heights")) CheckAxis("--heights", o->heights, false);
-      const ExcavatorModel model = LoadModel(o->model);
+      const ExcavatorModel model = o->ground.empty() ? LoadModel(o->model) : WithGround(o->model, o->ground);
       LiftChartOptions opts;
       opts.with_bucket = o->with_bucket;
       LiftChartGrid grid = DefaultLiftChartGrid(LiftChartCalculator(model, opts));
@@ -102,6 +149,7 @@ Action AddLiftChartCommand(CLI::App& app) {
       meta["command"] = "liftchart";
       meta["model"] = model.name;
       meta["model_hash"] = HashText(model_text);
+      meta["ground"] = o->ground.empty() ? "the model's" : o->ground;
       meta["with_bucket"] = opts.with_bucket;
       meta["gravity"] = opts.gravity;
       meta["tipping_fraction"] = opts.tipping_fraction;
@@ -135,7 +183,8 @@ Action AddLiftChartCommand(CLI::App& app) {
                                    100 * v.relative_difference, v.wall_seconds);
         }
         WriteFileAtomically(o->out + "/verification.csv", LiftVerificationCsv(checks));
-        const std::string md = LiftVerificationMarkdown(model.name, "the model's ground", checks, vo);
+        const std::string md = LiftVerificationMarkdown(
+            model.name, o->ground.empty() ? "the model's ground" : "ground " + o->ground, checks, vo);
         WriteFileAtomically(o->out + "/verification.md", md);
         std::cout << md;
       }

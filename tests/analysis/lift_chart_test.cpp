@@ -215,7 +215,7 @@ CmdRun Tiplab(const std::string& args) {
 
 TEST(LiftChartCommand, WritesTheChartAndRefusesBadGrids) {
   const std::string out = ::testing::TempDir() + "liftchart_cmd";
-  std::system(("rm -rf '" + out + "'").c_str());
+  std::system(("rm -rf '" + out + "' '" + out + "_g'").c_str());
   const std::string model = ModelPath("paper_scale.yaml");
   CmdRun r = Tiplab("liftchart " + model + " --out " + out + " --no-plots");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -239,6 +239,16 @@ TEST(LiftChartCommand, WritesTheChartAndRefusesBadGrids) {
   r = Tiplab("liftchart " + bad + " --out " + out + "_c --no-plots");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("relief_pressure"), std::string::npos) << r.output;
+  // A named ground replaces the model's; an unknown one is refused with the known names.
+  r = Tiplab("liftchart " + model + " --out " + out + "_g --ground rigid --no-plots");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(testing::ReadTextFile(out + "_g/liftchart.json").find("\"ground\": \"rigid\""),
+            std::string::npos);
+  r = Tiplab("liftchart " + model + " --out " + out + "_h --ground mud --no-plots");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("lete_sand"), std::string::npos) << r.output;
+  r = Tiplab("liftchart " + model + " --out " + out + "_h --ground elastic:-5 --no-plots");
+  EXPECT_EQ(r.code, 2) << r.output;
   // A folder another command made is refused.
   const std::string other = ::testing::TempDir() + "liftchart_other";
   std::system(("rm -rf '" + other + "' && mkdir -p '" + other + "' && touch '" + other +
