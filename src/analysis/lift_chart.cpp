@@ -30,8 +30,7 @@ const char* LiftDirectionName(LiftDirection d) {
   return d == LiftDirection::kFront ? "front" : "side";
 }
 
-RatedCapacity RateCapacity(double tipping_load, double hydraulic_load,
-                           const LiftChartOptions& o) {
+RatedCapacity RateCapacity(double tipping_load, double hydraulic_load, const LiftChartOptions& o) {
   const double by_tipping = o.tipping_fraction * tipping_load;
   const double by_hydraulics = o.hydraulic_fraction * hydraulic_load;
   // Ties go to tipping: the stability limit is the one the standard puts first.
@@ -48,8 +47,8 @@ LiftPosture LiftChartCalculator::findPosture(double radius, double height) const
   const MechanismPins& p = model_.pins;
   // C4's target in S's side plane: the radius is x_S (the swing axis is x_S = 0).
   const Eigen::Vector2d target(radius, height - model_.swing.bearing_height);
-  const Eigen::Vector2d boom_ref = p.arm_pivot - p.boom_foot;   // A1 -> B3 at q = 0
-  const Eigen::Vector2d arm_ref = p.bucket_pivot - p.arm_pivot; // B3 -> C4 at q = 0
+  const Eigen::Vector2d boom_ref = p.arm_pivot - p.boom_foot;    // A1 -> B3 at q = 0
+  const Eigen::Vector2d arm_ref = p.bucket_pivot - p.arm_pivot;  // B3 -> C4 at q = 0
   const double l1 = boom_ref.norm(), l2 = arm_ref.norm();
   const Eigen::Vector2d d = target - p.boom_foot;
   const double dist = d.norm();
@@ -132,8 +131,7 @@ LiftPointResult LiftChartCalculator::evaluateAt(const LiftPosture& posture,
   // Tipping: weight and load balance about the tipping line (a horizontal line in U).
   const int axis = direction == LiftDirection::kFront ? 0 : 1;
   const SupportRectangle support = SupportOf(model_);
-  const double edge =
-      direction == LiftDirection::kFront ? support.half_length : support.half_width;
+  const double edge = direction == LiftDirection::kFront ? support.half_length : support.half_width;
   r.machine_lever = edge - com_U[axis];
   r.tipping_lever = load_U[axis] - edge;
   if (r.machine_lever <= 0) {
@@ -211,8 +209,8 @@ LiftChartGrid DefaultLiftChartGrid(const LiftChartCalculator& calc) {
       cyl.length[2] = 0.5 * (m.cylinders[2].length_min + m.cylinders[2].length_max);
       const auto j = calc.kinematics().jointsFromCylinders(cyl);
       if (!j.ok()) continue;
-      const Eigen::Vector2d c4 = calc.kinematics().pointOnLink(Link::kArm, m.pins.bucket_pivot,
-                                                               j.value);
+      const Eigen::Vector2d c4 =
+          calc.kinematics().pointOnLink(Link::kArm, m.pins.bucket_pivot, j.value);
       x_max = std::max(x_max, c4.x());
       z_min = std::min(z_min, c4.y() + m.swing.bearing_height);
       z_max = std::max(z_max, c4.y() + m.swing.bearing_height);

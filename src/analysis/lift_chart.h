@@ -14,7 +14,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <string>
 #include <vector>
 
@@ -27,42 +26,42 @@ enum class LiftDirection { kFront = 0, kSide = 1 };
 const char* LiftDirectionName(LiftDirection d);
 
 struct LiftChartOptions {
-  double gravity = 9.80665;        // standard gravity [m/s^2]; charts are in kg of load
-  double tipping_fraction = 0.75;  // ISO 10567: rated <= 75 % of the tipping load
+  double gravity = 9.80665;          // standard gravity [m/s^2]; charts are in kg of load
+  double tipping_fraction = 0.75;    // ISO 10567: rated <= 75 % of the tipping load
   double hydraulic_fraction = 0.87;  // ISO 10567: rated <= 87 % of the hydraulic capacity
-  bool with_bucket = false;        // keep the bucket's mass on C4's body (default: removed)
-  double bucket_angle = 0.0;       // bucket joint angle that fixes the linkage's pose [rad]
+  bool with_bucket = false;          // keep the bucket's mass on C4's body (default: removed)
+  double bucket_angle = 0.0;         // bucket joint angle that fixes the linkage's pose [rad]
 };
 
 // A side-plane posture that puts C4 at a load point, or why none does.
 struct LiftPosture {
   bool reachable = false;
-  std::string reason;       // empty when reachable
-  MechanismState joints;    // boom, arm (bucket at options.bucket_angle), linkage completed
+  std::string reason;     // empty when reachable
+  MechanismState joints;  // boom, arm (bucket at options.bucket_angle), linkage completed
 };
 
 // Limits of one cylinder holding the load statically.
 struct CylinderLimit {
-  double load = 0;          // largest load it holds [N]; +inf when the load does not load it
-  bool extends = true;      // the limiting force pushes (cap side at relief) or pulls (rod side)
-  double force_at_zero = 0; // force needed with no load (the attachment's own weight) [N]
+  double load = 0;           // largest load it holds [N]; +inf when the load does not load it
+  bool extends = true;       // the limiting force pushes (cap side at relief) or pulls (rod side)
+  double force_at_zero = 0;  // force needed with no load (the attachment's own weight) [N]
 };
 
 struct LiftPointResult {
   double radius = 0, height = 0;  // [m]
   LiftDirection direction = LiftDirection::kFront;
   LiftPosture posture;
-  double tipping_load = 0;    // static tipping load [N]; +inf if the load cannot tip the machine
-  double tipping_lever = 0;   // load point beyond the tipping line [m] (<= 0: cannot tip)
-  double machine_lever = 0;   // machine's mass centre inside the tipping line [m]
-  double machine_mass = 0;    // what the machine weighs here (bucket left out unless kept) [kg]
+  double tipping_load = 0;   // static tipping load [N]; +inf if the load cannot tip the machine
+  double tipping_lever = 0;  // load point beyond the tipping line [m] (<= 0: cannot tip)
+  double machine_lever = 0;  // machine's mass centre inside the tipping line [m]
+  double machine_mass = 0;   // what the machine weighs here (bucket left out unless kept) [kg]
   Eigen::Vector3d machine_com_U = Eigen::Vector3d::Zero();  // its mass centre, in U [m]
   Eigen::Vector3d load_point_U = Eigen::Vector3d::Zero();   // C4 in U [m]
   CylinderLimit boom, arm;
-  double hydraulic_load = 0;  // min of the cylinders' limits [N]
+  double hydraulic_load = 0;    // min of the cylinders' limits [N]
   std::string hydraulic_limit;  // "boom" or "arm"
-  double rated_load = 0;      // [N]
-  std::string governing;      // "tipping" or "hydraulic (boom|arm)"
+  double rated_load = 0;        // [N]
+  std::string governing;        // "tipping" or "hydraulic (boom|arm)"
 };
 
 // The governing limit of ISO 10567's rule; exposed for testing.

@@ -85,11 +85,10 @@ std::string LiftChartMarkdown(const LiftChart& c) {
 std::string LiftChartTex(const LiftChart& c) {
   std::string out = fmt::format("% Lift chart: {}\n% {}\n", c.model_name, Legend(c));
   for (int d = 0; d < 2; ++d) {
-    out += fmt::format("\\begin{{tabular}}{{r{}}}\n\\hline\n",
-                       std::string(c.grid.radii.size(), 'r'));
+    out +=
+        fmt::format("\\begin{{tabular}}{{r{}}}\n\\hline\n", std::string(c.grid.radii.size(), 'r'));
     out += fmt::format("\\multicolumn{{{}}}{{l}}{{{} --- over the {}}} \\\\\n",
-                       c.grid.radii.size() + 1, TexEscape(c.model_name),
-                       d == 0 ? "front" : "side");
+                       c.grid.radii.size() + 1, TexEscape(c.model_name), d == 0 ? "front" : "side");
     out += "height [m] / radius [m]";
     for (double r : c.grid.radii) out += " & " + Num(r, 3);
     out += " \\\\\n\\hline\n";

@@ -56,21 +56,21 @@ LiftVerification VerifyTippingLoad(const ExcavatorModel& model, double radius, d
   const LiftChartCalculator calc(model, chart);
   const LiftPosture posture = calc.findPosture(radius, height);
   if (!posture.reachable) {
-    throw InputError(fmt::format("lift verification: ({} m, {} m) is {}", radius, height,
-                                 posture.reason));
+    throw InputError(
+        fmt::format("lift verification: ({} m, {} m) is {}", radius, height, posture.reason));
   }
   LiftVerification v;
   v.static_result = calc.evaluateAt(posture, direction);
   const LiftPointResult& st = v.static_result;
   if (!(st.tipping_load > 0) || !std::isfinite(st.tipping_load)) {
-    throw InputError(fmt::format(
-        "lift verification: a load at ({} m, {} m) cannot tip the machine over the {}", radius,
-        height, LiftDirectionName(direction)));
+    throw InputError(
+        fmt::format("lift verification: a load at ({} m, {} m) cannot tip the machine over the {}",
+                    radius, height, LiftDirectionName(direction)));
   }
 
   Scenario sc;
-  sc.name = fmt::format("lift verification {} r={} z={}", LiftDirectionName(direction), radius,
-                        height);
+  sc.name =
+      fmt::format("lift verification {} r={} z={}", LiftDirectionName(direction), radius, height);
   sc.duration = o.duration;
   sc.settle_time = o.settle_time;
   sc.output_rate = o.output_rate;
@@ -84,8 +84,8 @@ LiftVerification VerifyTippingLoad(const ExcavatorModel& model, double radius, d
   sc.swing_angle = direction == LiftDirection::kFront ? 0.0 : 0.5 * M_PI;
   PointLoad load;
   load.body = BodyIndex::kArm;
-  load.point_S = Eigen::Vector3d(model.pins.bucket_pivot.x(), model.mechanism_y,
-                                 model.pins.bucket_pivot.y());
+  load.point_S =
+      Eigen::Vector3d(model.pins.bucket_pivot.x(), model.mechanism_y, model.pins.bucket_pivot.y());
   load.rate = o.overload * st.tipping_load / o.duration;
   sc.point_loads = {load};
 
@@ -110,9 +110,10 @@ LiftVerification VerifyTippingLoad(const ExcavatorModel& model, double radius, d
     if (!res.ok) {
       v.failure = res.failure;
     } else if (res.tipover_time >= 0) {
-      v.failure = fmt::format("tilted past the stop at t = {:.3f} s (load {:.1f} N) before the "
-                              "point of no return: the edge sank into the ground",
-                              res.tipover_time, load.forceAt(res.tipover_time));
+      v.failure = fmt::format(
+          "tilted past the stop at t = {:.3f} s (load {:.1f} N) before the "
+          "point of no return: the edge sank into the ground",
+          res.tipover_time, load.forceAt(res.tipover_time));
     } else {
       v.failure = fmt::format("the point of no return was not passed by {:.2f} x the static load",
                               o.overload);
@@ -124,7 +125,10 @@ LiftVerification VerifyTippingLoad(const ExcavatorModel& model, double radius, d
   // Heights above the tipping line (the edge sits d below the ground plane).
   const double d = std::max(0.0, v.edge_sinkage);
   const double h_c = st.machine_com_U.z() + d, h_l = st.load_point_U.z() + d;
-  const double tilt_term = std::abs(std::tan(v.tilt)) * (h_c / st.machine_lever + h_l / st.tipping_lever);
+  // Magnitudes: a load point below the tipping line (h_l < 0) moves towards the line as the
+  // machine tilts, and the simulated load may then exceed the static one.
+  const double tilt_term = std::abs(std::tan(v.tilt)) *
+                           (std::abs(h_c) / st.machine_lever + std::abs(h_l) / st.tipping_lever);
   v.bound = st.tipping_load * (tilt_term + o.numerical_margin);
   return v;
 }

@@ -55,8 +55,8 @@ std::string LiftVerificationMarkdown(const std::string& model_name, const std::s
   std::string out = fmt::format(
       "# Lift chart verification: {} on {}\n\nA vertical load on the arm's front pin grows from "
       "zero to {:.2f} x the static tipping load in {} s (bucket on, posture held, swing locked); "
-      "the simulated tipping load is the load at the point of no return. Bound: W tan(tilt) "
-      "(h_c / a + h_l / b) + {:.1f} % (src/analysis/lift_verification.h).\n\n"
+      "the simulated tipping load is the load at the point of no return. Bound: W tan|tilt| "
+      "(|h_c| / a + |h_l| / b) + {:.1f} % (src/analysis/lift_verification.h).\n\n"
       "| over the | radius [m] | height [m] | static [N] | simulated [N] | difference | tilt "
       "[deg] | edge sinkage [mm] | bound [N] | within |\n|---|---:|---:|---:|---:|---:|---:|---:|"
       "---:|---|\n",
@@ -65,17 +65,19 @@ std::string LiftVerificationMarkdown(const std::string& model_name, const std::s
   for (const LiftVerification& v : vs) {
     const LiftPointResult& s = v.static_result;
     if (!v.reached) {
-      out += fmt::format("| {} | {:.3f} | {:.3f} | {:.1f} | - | - | - | - | - | not reached: {} |\n",
-                         LiftDirectionName(s.direction), s.radius, s.height, s.tipping_load,
-                         MarkdownCell(v.failure));
+      out +=
+          fmt::format("| {} | {:.3f} | {:.3f} | {:.1f} | - | - | - | - | - | not reached: {} |\n",
+                      LiftDirectionName(s.direction), s.radius, s.height, s.tipping_load,
+                      MarkdownCell(v.failure));
       continue;
     }
     const bool within = std::abs(v.simulated_load - s.tipping_load) <= v.bound;
-    out += fmt::format("| {} | {:.3f} | {:.3f} | {:.1f} | {:.1f} | {:+.2f} % | {:.3f} | {:.3f} | "
-                       "{:.1f} | {} |\n",
-                       LiftDirectionName(s.direction), s.radius, s.height, s.tipping_load,
-                       v.simulated_load, 100 * v.relative_difference, v.tilt * 180 / M_PI,
-                       1e3 * v.edge_sinkage, v.bound, within ? "yes" : "**no**");
+    out += fmt::format(
+        "| {} | {:.3f} | {:.3f} | {:.1f} | {:.1f} | {:+.2f} % | {:.3f} | {:.3f} | "
+        "{:.1f} | {} |\n",
+        LiftDirectionName(s.direction), s.radius, s.height, s.tipping_load, v.simulated_load,
+        100 * v.relative_difference, v.tilt * 180 / M_PI, 1e3 * v.edge_sinkage, v.bound,
+        within ? "yes" : "**no**");
   }
   return out;
 }

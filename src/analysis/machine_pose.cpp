@@ -20,8 +20,8 @@ MachinePose CalcMachinePose(const ExcavatorKinematics& kin, const Eigen::Vector3
   s.q = q;
   const auto linked = kin.completeLinkage(s);
   if (!linked.ok()) {
-    throw InputError(fmt::format("pose at q = ({}, {}, {}) rad: {}", q[0], q[1], q[2],
-                                 linked.reason));
+    throw InputError(
+        fmt::format("pose at q = ({}, {}, {}) rad: {}", q[0], q[1], q[2], linked.reason));
   }
   const MechanismPins& p = m.pins;
   const Eigen::Vector3d o_S(m.swing.axis_x, 0, m.swing.bearing_height);

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <array>
 #include <string>
 
@@ -15,7 +14,18 @@ namespace tiplab {
 enum class PosePoint {
   kSwingBase = 0,  // the swing axis on the track bottoms
   kSwingTop,       // S's origin (the swing bearing)
-  kA1, kA2, kB1, kB2, kB3, kC1, kC2, kC3, kC4, kE1, kD1, kD2,
+  kA1,
+  kA2,
+  kB1,
+  kB2,
+  kB3,
+  kC1,
+  kC2,
+  kC3,
+  kC4,
+  kE1,
+  kD1,
+  kD2,
 };
 constexpr int kNumPosePoints = 14;
 const char* PosePointName(PosePoint p);

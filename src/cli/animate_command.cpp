@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "analysis/machine_pose.h"
@@ -33,11 +32,13 @@ struct Inputs {
 Inputs FindInputs(const std::string& dir, int case_id) {
   Inputs in;
   in.model = dir + "/model.yaml";
-  if (!fs::exists(in.model)) throw InputError(fmt::format("{}: no model.yaml (not a tiplab results folder)", dir));
+  if (!fs::exists(in.model))
+    throw InputError(fmt::format("{}: no model.yaml (not a tiplab results folder)", dir));
   if (case_id < 0) {
     in.truth = dir + "/truth.csv";
     if (!fs::exists(in.truth)) {
-      throw InputError(fmt::format("{}: no truth.csv; for an experiment folder give --case N", dir));
+      throw InputError(
+          fmt::format("{}: no truth.csv; for an experiment folder give --case N", dir));
     }
     in.title = fs::path(dir).filename().string();
     return in;
@@ -57,8 +58,8 @@ Inputs FindInputs(const std::string& dir, int case_id) {
   }
   in.truth = dir + "/truth/" + j["truth"].get<std::string>() + ".csv";
   if (!fs::exists(in.truth)) {
-    throw InputError(fmt::format("{}: not kept (run the experiment with outputs.truth_series: true)",
-                                 in.truth));
+    throw InputError(
+        fmt::format("{}: not kept (run the experiment with outputs.truth_series: true)", in.truth));
   }
   const std::string series = dir + "/series/" + name + ".csv";
   if (fs::exists(series)) in.series = series;
@@ -82,11 +83,15 @@ Action AddAnimateCommand(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("dir", o->dir, "a `simulate` folder, or a `run` folder with --case")->required();
-  cmd->add_option("--case", o->case_id, "case number in a run folder")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--out", o->out, "FILE.gif or FILE.mp4 (clip), or FILE.png (frames only)")->required();
-  cmd->add_option("--frames", o->frames, "also write PNG frames at these times [s] (FILE_t<time>.png)");
+  cmd->add_option("--case", o->case_id, "case number in a run folder")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out, "FILE.gif or FILE.mp4 (clip), or FILE.png (frames only)")
+      ->required();
+  cmd->add_option("--frames", o->frames,
+                  "also write PNG frames at these times [s] (FILE_t<time>.png)");
   cmd->add_option("--fps", o->fps, "clip frames per second")->check(CLI::Range(1.0, 60.0));
-  cmd->add_option("--speed", o->speed, "simulated seconds per clip second")->check(CLI::Range(0.01, 100.0));
+  cmd->add_option("--speed", o->speed, "simulated seconds per clip second")
+      ->check(CLI::Range(0.01, 100.0));
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     try {
@@ -105,8 +110,8 @@ Action AddAnimateCommand(CLI::App& app) {
       const std::vector<double> t = truth.column("t");
       for (double f : o->frames) {
         if (!(f >= t.front() && f <= t.back())) {
-          throw InputError(fmt::format("--frames {}: outside the record ({} .. {} s)", f, t.front(),
-                                       t.back()));
+          throw InputError(
+              fmt::format("--frames {}: outside the record ({} .. {} s)", f, t.front(), t.back()));
         }
       }
 
@@ -126,7 +131,8 @@ Action AddAnimateCommand(CLI::App& app) {
       for (std::size_t i = 0; i < truth.rows(); ++i) {
         const MachinePose pose = CalcMachinePose(kin, Eigen::Vector3d(qb[i], qa[i], qk[i]), sw[i]);
         csv += fmt::format("{:.6f}", t[i]);
-        for (const Eigen::Vector3d& p : pose.p_U) csv += fmt::format(",{:.6g},{:.6g},{:.6g}", p.x(), p.y(), p.z());
+        for (const Eigen::Vector3d& p : pose.p_U)
+          csv += fmt::format(",{:.6g},{:.6g},{:.6g}", p.x(), p.y(), p.z());
         csv += fmt::format(",{:.6g},{:.6g},{},{},{:.6g},{:.6g}\n", cx[i], cy[i], r0[i], r1[i],
                            pitch[i], roll[i]);
       }
@@ -151,8 +157,9 @@ Action AddAnimateCommand(CLI::App& app) {
       if (!fs::exists("/usr/bin/python3") || !fs::exists(script)) {
         throw std::runtime_error("animate needs /usr/bin/python3 with matplotlib and " + script);
       }
-      std::string call = fmt::format("/usr/bin/python3 '{}' '{}.poses.csv' '{}.poses.json' '{}' --fps {} --speed {}",
-                                     script, stem, stem, o->out, o->fps, o->speed);
+      std::string call = fmt::format(
+          "/usr/bin/python3 '{}' '{}.poses.csv' '{}.poses.json' '{}' --fps {} --speed {}", script,
+          stem, stem, o->out, o->fps, o->speed);
       if (!o->frames.empty()) {
         call += " --frames";
         for (double f : o->frames) call += fmt::format(" {}", f);

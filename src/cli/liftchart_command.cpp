@@ -6,9 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "analysis/lift_chart.h"
 #include "analysis/lift_chart_report.h"
@@ -16,8 +15,8 @@
 #include "cli/commands.h"
 #include "common/build_info.h"
 #include "common/input_error.h"
-#include "experiments/output_files.h"
 #include "common/yaml_reader.h"
+#include "experiments/output_files.h"
 #include "model/ground_params.h"
 #include "model/model_loader.h"
 
@@ -29,13 +28,14 @@ namespace fs = std::filesystem;
 // A grid axis from the command line: non-empty, finite, strictly increasing.
 void CheckAxis(const char* option, const std::vector<double>& v, bool positive) {
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v[i])) throw InputError(fmt::format("{}: value {} is not finite", option, i + 1));
+    if (!std::isfinite(v[i]))
+      throw InputError(fmt::format("{}: value {} is not finite", option, i + 1));
     if (positive && v[i] <= 0) {
       throw InputError(fmt::format("{}: a radius must be positive (got {})", option, v[i]));
     }
     if (i > 0 && v[i] <= v[i - 1]) {
-      throw InputError(fmt::format("{}: values must increase strictly ({} after {})", option, v[i],
-                                   v[i - 1]));
+      throw InputError(
+          fmt::format("{}: values must increase strictly ({} after {})", option, v[i], v[i - 1]));
     }
   }
 }
@@ -66,7 +66,8 @@ ExcavatorModel WithGround(const std::string& model_file, const std::string& grou
     const std::string value = ground.substr(8);
     const double k = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(k) || k <= 0) {
-      throw InputError("--ground " + ground + ": elastic:<stiffness> needs a positive stiffness in Pa/m");
+      throw InputError("--ground " + ground +
+                       ": elastic:<stiffness> needs a positive stiffness in Pa/m");
     }
     g["type"] = "elastic";
     g["stiffness"] = k;
@@ -77,8 +78,8 @@ ExcavatorModel WithGround(const std::string& model_file, const std::string& grou
     g["name"] = ground;
     g["damping"] = 20.0;
   } else {
-    throw InputError("--ground " + ground + ": unknown ground (rigid, elastic:<Pa/m>, or a soil: " +
-                     SoilNames() + ")");
+    throw InputError("--ground " + ground +
+                     ": unknown ground (rigid, elastic:<Pa/m>, or a soil: " + SoilNames() + ")");
   }
   g["friction"] = friction;
   root["ground"] = g;
@@ -104,12 +105,15 @@ Action AddLiftChartCommand(CLI::App& app) {
   cmd->add_option("model", o->model, "model file (YAML)")->required();
   cmd->add_option("--out", o->out, "output folder (created; refused if another command made it)")
       ->required();
-  cmd->add_option("--radii", o->radii, "load-point radii from the swing axis [m] (default: the reach in round steps)");
-  cmd->add_option("--heights", o->heights, "load-point heights above the ground [m] (default: the reach in round steps)");
+  cmd->add_option("--radii", o->radii,
+                  "load-point radii from the swing axis [m] (default: the reach in round steps)");
+  cmd->add_option("--heights", o->heights,
+                  "load-point heights above the ground [m] (default: the reach in round steps)");
   cmd->add_option("--ground", o->ground,
                   "replace the model's ground: rigid, elastic:<Pa/m> or a soil name (the chart "
                   "is static; the ground acts in --verify)");
-  cmd->add_flag("--with-bucket", o->with_bucket, "keep the bucket on (its mass counts); default removed");
+  cmd->add_flag("--with-bucket", o->with_bucket,
+                "keep the bucket on (its mass counts); default removed");
   cmd->add_flag("!--no-plots", o->plots, "skip the plot");
   cmd->add_flag("--verify", o->verify,
                 "check the static tipping load of a few chart points on the Simbody ground truth");
@@ -118,10 +122,12 @@ Action AddLiftChartCommand(CLI::App& app) {
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     try {
-      if (o->out.empty()) throw InputError("--out: an output folder is required (got an empty path)");
+      if (o->out.empty())
+        throw InputError("--out: an output folder is required (got an empty path)");
       if (cmd->count("--radii")) CheckAxis("--radii", o->radii, true);
       if (cmd->count("--heights")) CheckAxis("--heights", o->heights, false);
-      const ExcavatorModel model = o->ground.empty() ? LoadModel(o->model) : WithGround(o->model, o->ground);
+      const ExcavatorModel model =
+          o->ground.empty() ? LoadModel(o->model) : WithGround(o->model, o->ground);
       LiftChartOptions opts;
       opts.with_bucket = o->with_bucket;
       LiftChartGrid grid = DefaultLiftChartGrid(LiftChartCalculator(model, opts));
@@ -161,8 +167,9 @@ Action AddLiftChartCommand(CLI::App& app) {
       std::cout << LiftChartMarkdown(chart);
       if (o->plots && fs::exists("/usr/bin/python3")) {
         const std::string script = std::string(SourceDir()) + "/tools/plot_liftchart.py";
-        const std::string call = "/usr/bin/python3 '" + script + "' '" + o->out + "/liftchart.csv' '" +
-                                 o->out + "/liftchart.png' > '" + o->out + "/plot.log' 2>&1";
+        const std::string call = "/usr/bin/python3 '" + script + "' '" + o->out +
+                                 "/liftchart.csv' '" + o->out + "/liftchart.png' > '" + o->out +
+                                 "/plot.log' 2>&1";
         if (!fs::exists(script) || std::system(call.c_str()) != 0) {
           std::cerr << "warning: plotting failed (see " << o->out << "/plot.log)\n";
         }
@@ -172,19 +179,23 @@ Action AddLiftChartCommand(CLI::App& app) {
         LiftVerificationOptions vo;
         vo.duration = o->verify_duration;
         std::vector<LiftVerification> checks;
-        for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(
-                 model, grid, [] { LiftChartOptions b; b.with_bucket = true; return b; }()))) {
+        for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(model, grid, [] {
+               LiftChartOptions b;
+               b.with_bucket = true;
+               return b;
+             }()))) {
           checks.push_back(VerifyTippingLoad(model, p.radius, p.height, p.direction, vo));
           const LiftVerification& v = checks.back();
-          std::cout << fmt::format("verified over the {} at ({:.3f} m, {:.3f} m): static {:.1f} N, "
-                                   "simulated {:.1f} N ({:+.2f} %), {:.1f} s wall\n",
-                                   LiftDirectionName(p.direction), p.radius, p.height,
-                                   v.static_result.tipping_load, v.simulated_load,
-                                   100 * v.relative_difference, v.wall_seconds);
+          std::cout << fmt::format(
+              "verified over the {} at ({:.3f} m, {:.3f} m): static {:.1f} N, "
+              "simulated {:.1f} N ({:+.2f} %), {:.1f} s wall\n",
+              LiftDirectionName(p.direction), p.radius, p.height, v.static_result.tipping_load,
+              v.simulated_load, 100 * v.relative_difference, v.wall_seconds);
         }
         WriteFileAtomically(o->out + "/verification.csv", LiftVerificationCsv(checks));
         const std::string md = LiftVerificationMarkdown(
-            model.name, o->ground.empty() ? "the model's ground" : "ground " + o->ground, checks, vo);
+            model.name, o->ground.empty() ? "the model's ground" : "ground " + o->ground, checks,
+            vo);
         WriteFileAtomically(o->out + "/verification.md", md);
         std::cout << md;
       }

@@ -73,8 +73,8 @@ CsvTable CsvTable::Parse(const std::string& text, const std::string& file, bool 
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
       if (end == f.c_str() || *end != '\0' || errno == ERANGE) {
-        throw InputError(fmt::format("{}:{}: {}: '{}' is not a number", file, number,
-                                     t.columns_[i], f));
+        throw InputError(
+            fmt::format("{}:{}: {}: '{}' is not a number", file, number, t.columns_[i], f));
       }
       row[i] = v;
     }

@@ -11,10 +11,11 @@
 namespace tiplab {
 
 struct PointLoad {
-  BodyIndex body = BodyIndex::kArm;                 // the body the load hangs on
-  Eigen::Vector3d point_S = Eigen::Vector3d::Zero();  // on it, S coordinates at the reference pose [m]
-  double initial = 0;  // [N], >= 0
-  double rate = 0;     // [N/s], >= 0
+  BodyIndex body = BodyIndex::kArm;  // the body the load hangs on
+  Eigen::Vector3d point_S =
+      Eigen::Vector3d::Zero();  // on it, S coordinates at the reference pose [m]
+  double initial = 0;           // [N], >= 0
+  double rate = 0;              // [N/s], >= 0
 
   double forceAt(double t) const { return initial + rate * (t > 0 ? t : 0.0); }
 };

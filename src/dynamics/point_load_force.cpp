@@ -15,8 +15,8 @@ class PointLoadImpl final : public SimTK::Force::Custom::Implementation {
     const Vec3 down = sys_.gravity() / sys_.gravity().norm();  // in W
     for (const PointLoad& l : sys_.scenario().point_loads) {
       const SimTK::MobilizedBody& b = sys_.body(l.body);
-      b.applyForceToBodyPoint(s, sys_.stationOnBody(l.body, l.point_S), l.forceAt(s.getTime()) * down,
-                              body_forces);
+      b.applyForceToBodyPoint(s, sys_.stationOnBody(l.body, l.point_S),
+                              l.forceAt(s.getTime()) * down, body_forces);
     }
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
@@ -37,7 +37,8 @@ std::vector<AppliedLoad> CalcPointLoads(const ExcavatorSystem& sys, const SimTK:
   std::vector<AppliedLoad> out;
   const Vec3 down = sys.gravity() / sys.gravity().norm();
   for (const PointLoad& l : sys.scenario().point_loads) {
-    const Vec3 p = sys.body(l.body).findStationLocationInGround(s, sys.stationOnBody(l.body, l.point_S));
+    const Vec3 p =
+        sys.body(l.body).findStationLocationInGround(s, sys.stationOnBody(l.body, l.point_S));
     const Vec3 f = l.forceAt(s.getTime()) * down;
     AppliedLoad a;
     a.force_W = Eigen::Vector3d(f[0], f[1], f[2]);
