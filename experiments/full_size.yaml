@@ -8,6 +8,7 @@ model: ../models/full_size.yaml
 scenarios:
   - file: scenarios/full_size_swing_dig.yaml
 sensors:
+  set: paper                  # the paper's idealisation (docs/estimators.md, "Sensor sets")
   sample_rate: 100
   stroke_noise: 0.0
   stroke_resolution: 0.0

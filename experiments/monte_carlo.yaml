@@ -10,6 +10,7 @@ scenarios:
   - file: scenarios/paper_table3_stable.yaml
   - file: scenarios/paper_table4_unstable.yaml
 sensors:
+  set: paper                  # the paper's idealisation (docs/estimators.md, "Sensor sets")
   sample_rate: 100            # [assumption] a typical machine-controller rate
   stroke_noise: 0.0           # the paper's noise is on the accelerations only
   stroke_resolution: 0.0

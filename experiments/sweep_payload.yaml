@@ -7,6 +7,7 @@ model: ../models/paper_scale.yaml
 scenarios:
   - file: scenarios/paper_gentle.yaml
 sensors:
+  set: paper                  # the paper's idealisation (docs/estimators.md, "Sensor sets")
   sample_rate: 100
   stroke_noise: 0.0
   stroke_resolution: 0.0

@@ -44,6 +44,8 @@ tiplab_add_test(estimation_tests quick
   estimation/determinism_test.cpp
   estimation/accuracy_test.cpp
   estimation/estimator_params_test.cpp
+  estimation/warning_logic_test.cpp
+  estimation/attitude_filter_test.cpp
   estimation/mass_kinematics_test.cpp
   estimation/sample_stream.cpp)
 tiplab_add_test(estimation_alloc_tests quick
@@ -87,9 +89,11 @@ add_test(NAME Bundled.ModelsAndExperimentsValidate
   COMMAND sh -c "$<TARGET_FILE:tiplab_cli> check ${PROJECT_SOURCE_DIR}/models/*.yaml ${PROJECT_SOURCE_DIR}/experiments/*.yaml")
 set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quick)
 tiplab_add_test(sensors_tests quick
-  sensors/sensor_model_test.cpp)
+  sensors/sensor_model_test.cpp
+  sensors/realistic_sensors_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full
-  experiments/estimators_vs_truth_test.cpp)
+  experiments/estimators_vs_truth_test.cpp
+  experiments/slope_frame_test.cpp)
 
 # The excavator integrated by the isolated CVODE, and the integrator cross-check (reduced).
 tiplab_add_test(validation_excavator_tests full

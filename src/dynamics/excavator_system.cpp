@@ -256,10 +256,10 @@ ExcavatorSystem::ExcavatorSystem(const ExcavatorModel& model, const Scenario& sc
                      "the initial posture does not close: " + joints.reason);
   }
   initial_joints_ = joints.value;
-  // Gravity in W, the plane's frame: pitch turns the plane nose-up about y, roll about x.
-  const Rotation r_plane = Rotation(scenario.slope_roll, SimTK::XAxis) *
-                           Rotation(scenario.slope_pitch, SimTK::YAxis);
-  gravity_ = ~r_plane * Vec3(0, 0, -scenario.gravity);
+  // The slope R_WG = Rx(roll) Ry(pitch): positive pitch lowers the plane's +x (a machine facing
+  // +x faces downhill, and its IMU reads a positive pitch); gravity in G is g_G = R_GW g_W.
+  r_wg_ = Rotation(scenario.slope_roll, SimTK::XAxis) * Rotation(scenario.slope_pitch, SimTK::YAxis);
+  gravity_ = ~r_wg_ * Vec3(0, 0, -scenario.gravity);
   switches_.friction = scenario.friction;
   switches_.damping = scenario.contact_damping;
 

@@ -6,8 +6,11 @@
 // redundancy); three cylinders as two-point force elements (servo, hydraulic) or as prescribed
 // joint motion (kinematic).
 //
-// Frame W (Simbody's Ground) is the ground plane's frame: z normal to the plane. A slope is
-// modelled by tilting gravity in W, which is the same physics as tilting the plane.
+// Frames (docs/notation.md): Simbody's Ground is G, the ground plane's frame (z normal to the
+// plane); W is the gravity-aligned world frame, z up against gravity. The slope is the fixed
+// rotation R_WG = Rx(slope_roll) Ry(slope_pitch); the dynamics runs in G with gravity expressed
+// in G, g_G = R_GW (0, 0, -g), which is the same physics as tilting the plane in W. Outputs
+// that a gravity-referenced sensor sees (IMU attitude) compose with R_WG (truth_record.cpp).
 #pragma once
 
 #include <array>
@@ -58,7 +61,9 @@ class ExcavatorSystem {
   const ExcavatorKinematics& kinematics() const { return *kin_; }
   const std::vector<ContactPoint>& contactPoints() const { return points_; }
   int rowsPerTrack() const { return model_.undercarriage.contact_points_along; }
-  SimTK::Vec3 gravity() const { return gravity_; }  // in W [m/s^2]
+  SimTK::Vec3 gravity() const { return gravity_; }  // g_G, in G (Simbody's Ground) [m/s^2]
+  // R_WG: the ground plane's frame G in the gravity-aligned world W (the slope).
+  const SimTK::Rotation& planeInWorld() const { return r_wg_; }
   ContactSwitches contactSwitches() const { return switches_; }
   bool swingIsLocked() const { return scenario_.swing_amplitude == 0.0; }
 
@@ -91,7 +96,8 @@ class ExcavatorSystem {
   Scenario scenario_;
   std::unique_ptr<ExcavatorKinematics> kin_;
   MechanismState initial_joints_;
-  SimTK::Vec3 gravity_;
+  SimTK::Vec3 gravity_;  // g_G [m/s^2]
+  SimTK::Rotation r_wg_;  // R_WG (slope)
   ContactSwitches switches_;
 
   SimTK::MultibodySystem system_;

@@ -41,7 +41,33 @@ Eigen::Vector2d PlanePoint0(const Eigen::Vector3d& f, const Eigen::Vector3d& m) 
 const char* kBodyNames[kNumBodies] = {"undercarriage", "upper", "boom", "arm",
                                       "bucket", "rocker", "link"};
 
+// An ideal IMU at body b's mass centre: specific force and angular rate in b's axes, attitude
+// relative to the gravity-aligned W (R_WB = R_WG R_GB).
+ImuTruth MeasureImu(const ExcavatorSystem& sys, const SimTK::MobilizedBody& b,
+                    const SimTK::State& s) {
+  const SimTK::Rotation& r_gb = b.getBodyRotation(s);
+  const Vec3 w_b = ~r_gb * b.getBodyAngularVelocity(s);
+  const Vec3 a_g = b.findStationAccelerationInGround(s, b.getBodyMassCenterStation(s));
+  ImuTruth out;
+  out.specific_force = ToEigen(~r_gb * (a_g - sys.gravity()));
+  out.angular_rate = ToEigen(w_b);
+  const Attitude att = AttitudeOf(sys.planeInWorld() * r_gb, w_b);
+  out.roll = att.roll, out.pitch = att.pitch;
+  out.roll_rate = att.roll_rate, out.pitch_rate = att.pitch_rate;
+  return out;
+}
+
 }  // namespace
+
+BodyIndex BodyOfImu(ImuSite site) {
+  switch (site) {
+    case ImuSite::kUndercarriage: return BodyIndex::kUndercarriage;
+    case ImuSite::kUpper: return BodyIndex::kUpper;
+    case ImuSite::kBoom: return BodyIndex::kBoom;
+    case ImuSite::kArm: return BodyIndex::kArm;
+  }
+  return BodyIndex::kUndercarriage;
+}
 
 TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   TruthRecord r;
@@ -77,14 +103,14 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   const Attitude att = AttitudeOf(x_wu.R(), w_u);
   r.roll = att.roll, r.pitch = att.pitch, r.yaw = att.yaw;
   r.roll_rate = att.roll_rate, r.pitch_rate = att.pitch_rate, r.yaw_rate = att.yaw_rate;
+  for (int i = 0; i < kNumImuSites; ++i) {
+    r.imu[i] = MeasureImu(sys, sys.body(BodyOfImu(static_cast<ImuSite>(i))), s);
+  }
   {
-    const SimTK::MobilizedBody& up = sys.body(BodyIndex::kUpper);
-    const SimTK::Rotation& r_ws = up.getBodyRotation(s);
-    const Vec3 w_s = ~r_ws * up.getBodyAngularVelocity(s);  // in S
-    const Attitude a = AttitudeOf(r_ws, w_s);
-    r.upper_roll = a.roll, r.upper_pitch = a.pitch;
-    r.upper_roll_rate = a.roll_rate, r.upper_pitch_rate = a.pitch_rate;
-    r.upper_yaw_rate = w_s[2];
+    const ImuTruth& up = r.imu[static_cast<int>(ImuSite::kUpper)];
+    r.upper_roll = up.roll, r.upper_pitch = up.pitch;
+    r.upper_roll_rate = up.roll_rate, r.upper_pitch_rate = up.pitch_rate;
+    r.upper_yaw_rate = up.angular_rate.z();
   }
   const Vec3 cop_u = ~x_wu * Vec3(r.cop_W.x(), r.cop_W.y(), 0.0);
   r.cop_U = Eigen::Vector2d(cop_u[0], cop_u[1]);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "estimation/estimator_base.h"
+#include "estimation/estimator_factory.h"
 
 namespace tiplab {
 
@@ -12,6 +13,8 @@ class CogEstimator final : public EstimatorBase {
   Estimate update(const SensorSample& sample) override;
   void reset() override { resetBase(); }
   const char* name() const override { return "cog"; }
+  static constexpr unsigned kParamSections = kParamWarning;
+  static std::vector<TunableParam> Tunables() { return WarningTunables(); }
 };
 
 }  // namespace tiplab

@@ -11,7 +11,8 @@ EstimatorBase::EstimatorBase(const ExcavatorKinematics& kin, const EstimatorPara
       mk_(kin_),
       params_(params),
       support_(SupportOf(kin.model())),
-      total_mass_(kin.model().totalMass()) {
+      total_mass_(kin.model().totalMass()),
+      warning_(params.warning, params.sample_period) {
   // FASM normaliser: the machine at rest in the reference pose (all joint angles 0, swing 0).
   const auto ref = kin_.completeLinkage(MechanismState{});
   if (!ref.ok()) throw std::invalid_argument("estimator: reference pose invalid: " + ref.reason);
@@ -27,8 +28,9 @@ EstimatorBase::EstimatorBase(const ExcavatorKinematics& kin, const EstimatorPara
 void EstimatorBase::resetBase() {
   last_ = Estimate{};
   last_.point.setZero();
-  CompleteEstimate(support_, fasm_at_rest_, params_.warning_threshold,
+  CompleteEstimate(support_, fasm_at_rest_, params_.warning.threshold,
                    total_mass_ * Eigen::Vector3d(0, 0, -kStandardGravity), 0.0, &last_);
+  warning_.reset();
 }
 
 Estimate EstimatorBase::finish(double time, const Eigen::Vector2d& point,
@@ -37,7 +39,8 @@ Estimate EstimatorBase::finish(double time, const Eigen::Vector2d& point,
   e.time = time;
   e.valid = true;
   e.point = point;
-  CompleteEstimate(support_, fasm_at_rest_, params_.warning_threshold, f_r, com_height, &e);
+  CompleteEstimate(support_, fasm_at_rest_, params_.warning.threshold, f_r, com_height, &e);
+  e.warning = warning_.step(e.normalized_margin, true);
   last_ = e;
   return e;
 }
@@ -46,7 +49,7 @@ Estimate EstimatorBase::invalid(double time) {
   Estimate e = last_;
   e.time = time;
   e.valid = false;
-  e.warning = true;
+  e.warning = warning_.step(e.normalized_margin, false);  // an invalid estimate counts as below
   return e;
 }
 

@@ -6,6 +6,7 @@
 #include "estimation/estimator_params.h"
 #include "estimation/mass_kinematics.h"
 #include "estimation/stability_measures.h"
+#include "estimation/warning_logic.h"
 
 namespace tiplab {
 
@@ -34,6 +35,7 @@ class EstimatorBase : public Estimator {
  private:
   double fasm_at_rest_ = 1;
   Estimate last_;
+  WarningLogic warning_;  // threshold, hysteresis, debounce (warning_logic.h)
 };
 
 }  // namespace tiplab

@@ -1,20 +1,51 @@
-// Estimators by name: "cog", "zmp", "sczmp", "kalman_zmp".
+// The estimator registry: name -> {parameter sections it accepts, factory, default tuning grid}.
+// Adding an estimator is one file (its class, with kParamSections and Tunables()) plus one line
+// in estimator_factory.cpp (docs/estimators.md, "Adding an estimator").
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/yaml_reader.h"
 #include "estimation/estimator.h"
 #include "estimation/estimator_params.h"
 #include "kinematics/excavator_kinematics.h"
 
 namespace tiplab {
 
+// A free parameter for `tiplab tune`: a dotted path inside the estimator's params map and the
+// candidate values (YAML text, e.g. "10.0" or "{method: savitzky_golay, window: 9, order: 2}").
+struct TunableParam {
+  std::string path;
+  std::vector<std::string> values;
+};
+
+struct EstimatorEntry {
+  std::string name;
+  unsigned param_sections = 0;  // ParamSection flags
+  std::function<std::unique_ptr<Estimator>(const ExcavatorKinematics&, const EstimatorParams&)>
+      make;
+  std::vector<TunableParam> tunables;
+};
+
+const std::vector<EstimatorEntry>& EstimatorRegistry();
+// Throws std::invalid_argument for an unknown name, listing the known ones.
+const EstimatorEntry& FindEstimator(const std::string& name);
+const std::vector<std::string>& EstimatorNames();
+
+// This estimator's parameters from its params map (strict: only its own keys).
+EstimatorParams ReadParamsFor(const std::string& name, const YamlMap& map, double sample_period);
+
 // The estimator copies `kin` (give it the estimator's own model). Throws std::invalid_argument
 // for an unknown name, listing the known ones.
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, const EstimatorParams& params,
                                          const ExcavatorKinematics& kin);
-const std::vector<std::string>& EstimatorNames();
+
+// The tuning grid of the warning, shared by every estimator (threshold, hysteresis, debounce).
+std::vector<TunableParam> WarningTunables();
+// The differentiator grid of the ZMP-type estimators (and the Kalman ZMP's swing).
+TunableParam DifferentiationTunable();
 
 }  // namespace tiplab

@@ -1,12 +1,11 @@
 #include "estimation/estimator_params.h"
 
+#include <utility>
+
 namespace tiplab {
 namespace {
 
 // Reads an optional key over a default.
-void Opt(const YamlMap& m, const char* key, double* v) {
-  if (m.has(key)) *v = m.getDouble(key);
-}
 void OptPositive(const YamlMap& m, const char* key, double* v) {
   if (m.has(key)) *v = m.getPositive(key);
 }
@@ -31,10 +30,34 @@ const char* FilterTypeName(FilterType f) {
   return f == FilterType::kFirstOrder ? "first_order" : "butterworth2";
 }
 
-EstimatorParams ReadEstimatorParams(const YamlMap& map) {
+EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
+                                    const std::string& estimator, unsigned sections) {
+  if (!(sample_period > 0)) map.fail("sample_period must be positive");
+  // A key of a section this estimator does not use: say so, with the keys it takes.
+  static const std::pair<const char*, unsigned> kKeys[] = {
+      {"warning", kParamWarning},       {"accel_source", kParamAccelSource},
+      {"differentiation", kParamDifferentiation}, {"rotational_inertia", kParamRotationalInertia},
+      {"scope", kParamScope},           {"filter", kParamFilter},
+      {"kalman", kParamKalman}};
+  std::string takes;
+  for (const auto& [key, bit] : kKeys) {
+    if (sections & bit) takes += std::string(takes.empty() ? "" : ", ") + key;
+  }
+  for (const auto& [key, bit] : kKeys) {
+    if (map.has(key) && !(sections & bit)) {
+      map.get(key).fail("'" + std::string(key) + "' is not a parameter of estimator '" +
+                        estimator + "' (its keys: " + takes + ")");
+    }
+  }
   EstimatorParams p;
-  OptPositive(map, "sample_period", &p.sample_period);
-  Opt(map, "warning_threshold", &p.warning_threshold);
+  p.sample_period = sample_period;
+  if (map.has("warning")) {
+    const YamlMap w = map.getMap("warning");
+    if (w.has("threshold")) p.warning.threshold = w.getInRange("threshold", -1.0, 1.0);
+    if (w.has("hysteresis")) p.warning.hysteresis = w.getInRange("hysteresis", 0.0, 1.0);
+    if (w.has("debounce")) p.warning.debounce = w.getInRange("debounce", 0.0, 10.0);
+    w.finish();
+  }
   if (map.has("accel_source")) {
     p.accel_source = map.getChoice("accel_source", {"differentiate", "measured"}) == "measured"
                          ? AccelSource::kMeasured
@@ -89,6 +112,10 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map) {
     Opt(k, "use_imu", &p.kalman.use_imu);
     Opt(k, "base_rocking", &p.kalman.base_rocking);
     Opt(k, "rotational_inertia", &p.kalman.rotational_inertia);
+    Opt(k, "use_gyro_rates", &p.kalman.use_gyro_rates);
+    OptPositive(k, "gyro_rate_sigma", &p.kalman.gyro_rate_sigma);
+    OptPositive(k, "attitude_time_constant", &p.kalman.attitude_time_constant);
+    if (p.kalman.base_rocking && !p.kalman.use_imu) k.fail("base_rocking needs use_imu: true");
     k.finish();
   }
   map.finish();

@@ -1,11 +1,14 @@
-// Parameters of every estimator, one struct, read from a YAML map (docs/estimators.md lists
-// every key with its default). Each estimator reads the fields that concern it.
+// Parameters of the estimators, one struct, read from a YAML map (docs/estimators.md lists
+// every key with its default). Each estimator accepts only the key sections it uses
+// (ParamSection; its registry entry, estimator_factory.cpp): a key meant for another estimator
+// is an error. The sample period is not a key: it is the sensors' and passed in.
 #pragma once
 
 #include <string>
 
 #include "common/yaml_reader.h"
 #include "estimation/differentiator.h"
+#include "estimation/warning_logic.h"
 
 namespace tiplab {
 
@@ -33,11 +36,16 @@ struct KalmanParams {
   bool base_rocking = false;        // with use_imu: add the base's rotation about the last
                                     // estimate, from the IMU rates and their derivative
   bool rotational_inertia = true;   // add the links' planar I alpha term
+  // realistic sensors: fuse the boom and arm joint rates from the link gyros
+  // (q'_boom = -(w_B,y - w_S,y), q'_arm = -(w_A,y - w_B,y)) as stroke-rate measurements
+  bool use_gyro_rates = false;
+  double gyro_rate_sigma = 0.01;     // their noise [rad/s]
+  double attitude_time_constant = 1.0;  // complementary filter of a raw U IMU [s]
 };
 
 struct EstimatorParams {
-  double sample_period = 0.01;     // nominal sample period T [s] (filters, differentiators)
-  double warning_threshold = 0.1;  // warn when the normalised margin falls below [-]
+  double sample_period = 0.01;  // nominal sample period T [s] (filters, differentiators)
+  WarningConfig warning;        // all estimators
   // ZMP, SCZMP
   AccelSource accel_source = AccelSource::kDifferentiate;
   DifferentiatorConfig differentiation;  // rates always, accelerations with kDifferentiate
@@ -51,10 +59,24 @@ struct EstimatorParams {
   KalmanParams kalman;
 };
 
-// Reads the keys of `map` (all optional; unknown keys are errors) over the defaults, and calls
-// map.finish(). Nested maps: differentiation {method, window, order}, scope {mode, fixed},
-// filter {type, cutoff_hz}, kalman {...}. Throws InputError with file:line:col.
-EstimatorParams ReadEstimatorParams(const YamlMap& map);
+// Key sections (bit flags): warning {threshold, hysteresis, debounce}; accel_source;
+// differentiation {method, window, order}; rotational_inertia; scope {mode, fixed};
+// filter {type, cutoff_hz}; kalman {...}.
+enum ParamSection : unsigned {
+  kParamWarning = 1u << 0,
+  kParamAccelSource = 1u << 1,
+  kParamDifferentiation = 1u << 2,
+  kParamRotationalInertia = 1u << 3,
+  kParamScope = 1u << 4,
+  kParamFilter = 1u << 5,
+  kParamKalman = 1u << 6,
+};
+
+// Reads the keys of `map` (all optional) over the defaults, with sample_period given; a key
+// outside `sections` is an error naming `estimator`, an unknown key too; calls map.finish().
+// Throws InputError with file:line:col.
+EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
+                                    const std::string& estimator, unsigned sections);
 
 const char* AccelSourceName(AccelSource s);
 const char* ScopeModeName(ScopeMode m);

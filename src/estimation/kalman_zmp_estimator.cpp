@@ -11,14 +11,30 @@ KalmanZmpEstimator::KalmanZmpEstimator(const ExcavatorKinematics& kin,
     : EstimatorBase(kin, params),
       kf_{StrokeKalman(params.sample_period, params.kalman.jerk_psd),
           StrokeKalman(params.sample_period, params.kalman.jerk_psd),
-          StrokeKalman(params.sample_period, params.kalman.jerk_psd)} {
+          StrokeKalman(params.sample_period, params.kalman.jerk_psd)},
+      swing_(params.differentiation, params.sample_period),
+      attitude_(params.kalman.attitude_time_constant, params.sample_period) {
   for (int k = 0; k < kNumCylinders; ++k) {
     max_accel_[k] = kin_.model().cylinder(static_cast<CylinderId>(k)).max_acceleration;
   }
 }
 
+std::vector<TunableParam> KalmanZmpEstimator::Tunables() {
+  std::vector<TunableParam> t = {
+      {"kalman.jerk_psd", {"0.01", "0.1", "1.0", "10.0", "100.0"}},
+      {"kalman.length_sigma", {"1.0e-6", "1.0e-5", "1.0e-4", "1.0e-3"}},
+      {"kalman.joint_accel_sigma", {"0.5", "1.0", "2.0", "4.0"}},
+      {"kalman.gyro_rate_sigma", {"0.003", "0.01", "0.03"}},
+      {"kalman.attitude_time_constant", {"0.3", "1.0", "3.0"}},
+      DifferentiationTunable()};
+  for (auto& w : WarningTunables()) t.push_back(w);
+  return t;
+}
+
 void KalmanZmpEstimator::reset() {
   started_ = false;
+  swing_.reset();
+  attitude_.reset();
   rate_count_ = 0;
   resetBase();
 }
@@ -45,6 +61,36 @@ void KalmanZmpEstimator::fuseJointAccel(int k, double qdd) {
   kf_[k].measure(2, (qdd - c) / g, sigma * sigma);
 }
 
+void KalmanZmpEstimator::fuseGyroRates(const SensorSample& sample) {
+  // Side-plane angles turn about -y_S and the link frames keep y_S (docs/notation.md), so a
+  // joint rate is minus the difference of the y rates of the gyros on either side of it.
+  const RawImuSample* g[3] = {&sample.imus[static_cast<int>(ImuSlot::kUpper)],
+                              &sample.imus[static_cast<int>(ImuSlot::kBoom)],
+                              &sample.imus[static_cast<int>(ImuSlot::kArm)]};
+  for (int k = 0; k < 2; ++k) {  // boom (S-B), arm (B-A)
+    if (!g[k]->present || !g[k + 1]->present) continue;
+    const double qd = -(g[k + 1]->angular_rate.y() - g[k]->angular_rate.y());
+    const auto d = kin_.cylinderJoint(static_cast<CylinderId>(k)).angleAt(kf_[k].state()[0]);
+    if (!d.ok() || std::abs(d.value.d1) < 1e-12) continue;
+    // q' = d1 L'  ->  L' = q' / d1, sigma_L' = sigma_q' / |d1|.
+    const double sigma = params_.kalman.gyro_rate_sigma / std::abs(d.value.d1);
+    kf_[k].measure(1, qd / d.value.d1, sigma * sigma);
+  }
+}
+
+bool KalmanZmpEstimator::attitude(const SensorSample& sample, ImuSample* out) {
+  const RawImuSample& raw = sample.imus[static_cast<int>(ImuSlot::kUndercarriage)];
+  if (sample.has_imu) {
+    *out = sample.imu;
+    return true;
+  }
+  if (raw.present) {
+    *out = attitude_.step(raw);
+    return true;
+  }
+  return false;
+}
+
 Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   const KalmanParams& kp = params_.kalman;
   const double r_len = kp.length_sigma * kp.length_sigma;
@@ -66,6 +112,11 @@ Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   } else if (kp.use_accel && sample.has_joint_accel) {
     for (int k = 0; k < kNumCylinders; ++k) fuseJointAccel(k, sample.joint_accel[k]);
   }
+  if (kp.use_gyro_rates) fuseGyroRates(sample);
+  // The swing and attitude filters see every sample, so that their histories have no gaps.
+  const SwingState sw = swing_.step(sample);
+  ImuSample imu;
+  const bool has_attitude = kp.use_imu && attitude(sample, &imu);
   CylinderState c;
   for (int k = 0; k < kNumCylinders; ++k) {
     c.length[k] = kf_[k].state()[0];
@@ -74,26 +125,25 @@ Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   }
   const auto s = kin_.jointsFromCylinders(c);
   if (!s.ok()) return invalid(sample.time);
-  const Eigen::Vector3d g = kp.use_imu && sample.has_imu
-                                ? GravityInU(sample.imu.pitch, sample.imu.roll)
-                                : Eigen::Vector3d(0, 0, -kStandardGravity);
-  mk_.setPosture(s.value, sample.swing.angle);
+  const Eigen::Vector3d g = has_attitude ? GravityInU(imu.pitch, imu.roll)
+                                         : Eigen::Vector3d(0, 0, -kStandardGravity);
+  mk_.setPosture(s.value, sw.angle);
   MassMotion mm;
-  mk_.motion(s.value, sample.swing.rate, sample.swing.accel, kp.rotational_inertia, &mm);
-  if (kp.use_imu && kp.base_rocking && sample.has_imu) addBaseRocking(sample, &mm);
+  mk_.motion(s.value, sw.rate, sw.accel, kp.rotational_inertia, &mm);
+  if (has_attitude && kp.base_rocking) addBaseRocking(imu, &mm);
   const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
   last_point_ = z.zmp;
   return finish(sample.time, z.zmp, z.force, z.com.z());
 }
 
-void KalmanZmpEstimator::addBaseRocking(const SensorSample& sample, MassMotion* mm) {
+void KalmanZmpEstimator::addBaseRocking(const ImuSample& imu, MassMotion* mm) {
   // The whole machine turns with the base at w = (roll rate, pitch rate, 0) (small angles, in
   // U) about a point P on the ground; P is taken as the last estimate, where the ground holds
   // the machine. alpha by the one-sided second-order difference of the rates:
   //   alpha_k = (3 w_k - 4 w_{k-1} + w_{k-2}) / (2 T).
   // Each mass centre gains alpha x r + w x (w x r) + 2 w x v_rel, r = p_i - P.
-  const double w_now[2] = {sample.imu.roll_rate, sample.imu.pitch_rate};
+  const double w_now[2] = {imu.roll_rate, imu.pitch_rate};
   Eigen::Vector3d alpha = Eigen::Vector3d::Zero();
   if (rate_count_ >= 2) {
     const double t2 = 2.0 * params_.sample_period;

@@ -8,8 +8,11 @@
 
 #include <array>
 
+#include "estimation/attitude_filter.h"
 #include "estimation/estimator_base.h"
+#include "estimation/estimator_factory.h"
 #include "estimation/stroke_kalman.h"
+#include "estimation/swing_from_sensors.h"
 
 namespace tiplab {
 
@@ -19,15 +22,25 @@ class KalmanZmpEstimator final : public EstimatorBase {
   Estimate update(const SensorSample& sample) override;
   void reset() override;
   const char* name() const override { return "kalman_zmp"; }
+  // differentiation: the swing encoder's (realistic sensors).
+  static constexpr unsigned kParamSections = kParamWarning | kParamKalman | kParamDifferentiation;
+  static std::vector<TunableParam> Tunables();
   const StrokeKalman& filter(int cylinder) const { return kf_[cylinder]; }
 
  private:
-  void addBaseRocking(const SensorSample& sample, MassMotion* mm);
+  void addBaseRocking(const ImuSample& imu, MassMotion* mm);
   // Fuses a measured joint acceleration of joint k as a stroke-acceleration measurement.
   void fuseJointAccel(int k, double qdd);
+  // Fuses the boom and arm joint rates from the link gyros as stroke-rate measurements.
+  void fuseGyroRates(const SensorSample& sample);
+  // The base attitude for use_imu: the sample's (paper set) or the filtered raw U IMU's;
+  // false when neither is present.
+  bool attitude(const SensorSample& sample, ImuSample* out);
 
   std::array<StrokeKalman, kNumCylinders> kf_;
   Eigen::Vector3d max_accel_;
+  SwingFromSensors swing_;
+  AttitudeFilter attitude_;
   bool started_ = false;
   // IMU roll and pitch rates of the last two samples (base_rocking), and how many are valid.
   double rate_hist_[2][2] = {{0, 0}, {0, 0}};

@@ -9,14 +9,19 @@ MotionFromSensors::MotionFromSensors(const ExcavatorKinematics& kin, const Estim
       source_(p.accel_source),
       diff_{Differentiator(p.differentiation, p.sample_period),
             Differentiator(p.differentiation, p.sample_period),
-            Differentiator(p.differentiation, p.sample_period)} {}
+            Differentiator(p.differentiation, p.sample_period)},
+      swing_(p.differentiation, p.sample_period) {}
 
 void MotionFromSensors::reset() {
   for (auto& d : diff_) d.reset();
+  swing_.reset();
 }
 
 bool MotionFromSensors::update(const SensorSample& sample, MechanismState* s,
-                               CylinderState* cyl, Eigen::Vector3d* d1_out) {
+                               CylinderState* cyl, SwingState* swing,
+                               Eigen::Vector3d* d1_out) {
+  // The swing differentiator sees every sample, so that its history has no gaps.
+  *swing = swing_.step(sample);
   CylinderState c;
   c.length = sample.length;
   for (int i = 0; i < kNumCylinders; ++i) {

@@ -10,6 +10,7 @@
 #include "estimation/differentiator.h"
 #include "estimation/estimator_params.h"
 #include "estimation/sensor_sample.h"
+#include "estimation/swing_from_sensors.h"
 
 namespace tiplab {
 
@@ -21,14 +22,16 @@ class MotionFromSensors {
   // source is missing from the sample; *s is then unchanged. *cyl receives lengths, rates and the
   // stroke accelerations consistent with *s (also when joint accelerations were given).
   // With d1 non-null also dq/dL per cylinder (StrokeToAngleRates) at the new state.
+  // *swing receives the swing state (measured rates, or the encoder angle differentiated).
   bool update(const SensorSample& sample, MechanismState* s, CylinderState* cyl,
-              Eigen::Vector3d* d1 = nullptr);
+              SwingState* swing, Eigen::Vector3d* d1 = nullptr);
   void reset();
 
  private:
   const ExcavatorKinematics& kin_;
   AccelSource source_;
   std::array<Differentiator, kNumCylinders> diff_;
+  SwingFromSensors swing_;
 };
 
 }  // namespace tiplab

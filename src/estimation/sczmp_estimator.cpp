@@ -14,6 +14,15 @@ SczmpEstimator::SczmpEstimator(const ExcavatorKinematics& kin, const EstimatorPa
   reset();
 }
 
+std::vector<TunableParam> SczmpEstimator::Tunables() {
+  std::vector<TunableParam> t = {
+      {"filter.cutoff_hz", {"2.0", "5.0", "10.0", "15.0", "20.0", "30.0"}},
+      {"scope.mode", {"none", "fixed", "kinematic"}},
+      DifferentiationTunable()};
+  for (auto& w : WarningTunables()) t.push_back(w);
+  return t;
+}
+
 void SczmpEstimator::reset() {
   motion_.reset();
   compensator_.reset();
@@ -25,12 +34,13 @@ Estimate SczmpEstimator::update(const SensorSample& sample) {
   MechanismState s;
   CylinderState c;
   Eigen::Vector3d d1;  // dq/dL, for the kinematic scope
+  SwingState sw;
   const bool kinematic = params_.scope_mode == ScopeMode::kKinematic;
-  if (!motion_.update(sample, &s, &c, kinematic ? &d1 : nullptr)) return invalid(sample.time);
+  if (!motion_.update(sample, &s, &c, &sw, kinematic ? &d1 : nullptr)) return invalid(sample.time);
   const Eigen::Vector3d g(0, 0, -kStandardGravity);
-  mk_.setPosture(s, sample.swing.angle);
+  mk_.setPosture(s, sw.angle);
   MassMotion mm;
-  mk_.motion(s, sample.swing.rate, sample.swing.accel, params_.rotational_inertia, &mm);
+  mk_.motion(s, sw.rate, sw.accel, params_.rotational_inertia, &mm);
   const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
   switch (params_.scope_mode) {

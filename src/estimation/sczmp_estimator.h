@@ -3,6 +3,7 @@
 #pragma once
 
 #include "estimation/estimator_base.h"
+#include "estimation/estimator_factory.h"
 #include "estimation/motion_from_sensors.h"
 #include "estimation/sczmp_compensator.h"
 
@@ -14,6 +15,10 @@ class SczmpEstimator final : public EstimatorBase {
   Estimate update(const SensorSample& sample) override;
   void reset() override;
   const char* name() const override { return "sczmp"; }
+  static constexpr unsigned kParamSections = kParamWarning | kParamAccelSource |
+                                             kParamDifferentiation | kParamRotationalInertia |
+                                             kParamScope | kParamFilter;
+  static std::vector<TunableParam> Tunables();
   // The scope used at the last update (for plots and tests).
   const ScopeBox& lastScope() const { return scope_; }
 

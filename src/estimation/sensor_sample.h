@@ -17,6 +17,17 @@ struct ImuSample {
   double pitch_rate = 0, roll_rate = 0;  // [rad/s]
 };
 
+// A raw MEMS IMU reading (the `realistic` sensor set): specific force f = R_XW (a - g) and
+// angular rate w_WX, both in the sensor's (= its body X's) axes, with the sensor's errors.
+struct RawImuSample {
+  bool present = false;
+  Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();  // [m/s^2]
+  Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();    // [rad/s]
+};
+// Where the IMUs sit, index into SensorSample::imus (= dynamics/truth_record.h ImuSite).
+enum class ImuSlot { kUndercarriage = 0, kUpper = 1, kBoom = 2, kArm = 3 };
+constexpr int kNumImuSlots = 4;
+
 struct SensorSample {
   double time = 0;  // [s]; estimators assume uniform sampling at their sample_period
   // Measured cylinder pin-to-pin lengths, boom, arm, bucket [m].
@@ -29,8 +40,10 @@ struct SensorSample {
   // (The paper adds its Gaussian noise here.) Stroke accelerations win when both are given.
   bool has_joint_accel = false;
   Eigen::Vector3d joint_accel = Eigen::Vector3d::Zero();
-  // Swing of S relative to U: angle, rate, acceleration (as measured).
+  // Swing of S relative to U: angle, rate, acceleration (as measured). Without
+  // has_swing_rates only the angle is measured (a swing encoder); estimators differentiate it.
   SwingState swing;
+  bool has_swing_rates = true;
   // Undercarriage IMU, valid when has_imu (used only by estimators configured to use it).
   bool has_imu = false;
   ImuSample imu;
@@ -40,6 +53,12 @@ struct SensorSample {
   bool has_upper_imu = false;
   ImuSample upper_imu;
   double upper_yaw_rate = 0;
+  // Raw IMUs (realistic set) by ImuSlot: no attitude, only specific force and angular rate.
+  RawImuSample imus[kNumImuSlots];
+  // Cylinder chamber pressures, cap and rod side, boom, arm, bucket [Pa], valid when
+  // has_pressures. No estimator reads them yet (payload estimation would).
+  bool has_pressures = false;
+  Eigen::Vector3d pressure_cap = Eigen::Vector3d::Zero(), pressure_rod = Eigen::Vector3d::Zero();
 };
 
 // Distance of a ground point to each edge of the support rectangle [m]; positive inside.
@@ -62,7 +81,7 @@ struct Estimate {
   // Force-Angle Stability Measure (Papadopoulos & Rey) divided by its value at rest in the
   // model's reference pose [-]; <= 0 means tip-over.
   double fasm = 0;
-  bool warning = false;  // normalized_margin < warning_threshold (or estimate invalid)
+  bool warning = false;  // the WarningLogic state (warning_logic.h): threshold, hysteresis, debounce
 };
 
 }  // namespace tiplab

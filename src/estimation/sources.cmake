@@ -1,4 +1,5 @@
 target_sources(tiplab PRIVATE
+  estimation/attitude_filter.cpp
   estimation/cog_estimator.cpp
   estimation/differentiator.cpp
   estimation/error_scope.cpp
@@ -16,5 +17,6 @@ target_sources(tiplab PRIVATE
   estimation/stability_measures.cpp
   estimation/stroke_jacobian.cpp
   estimation/stroke_kalman.cpp
+  estimation/warning_logic.cpp
   estimation/zmp_estimator.cpp
 )

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "estimation/estimator_base.h"
+#include "estimation/estimator_factory.h"
 #include "estimation/motion_from_sensors.h"
 
 namespace tiplab {
@@ -14,6 +15,9 @@ class ZmpEstimator final : public EstimatorBase {
   Estimate update(const SensorSample& sample) override;
   void reset() override;
   const char* name() const override { return "zmp"; }
+  static constexpr unsigned kParamSections = kParamWarning | kParamAccelSource |
+                                             kParamDifferentiation | kParamRotationalInertia;
+  static std::vector<TunableParam> Tunables();
 
  private:
   MotionFromSensors motion_;

@@ -61,6 +61,21 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
   } catch (const std::invalid_argument& ex) {
     throw InputError(SourceLocation{e.file, 0, 0}, "sensors.sample_rate", ex.what());
   }
+  if (c.sensors.set == SensorSet::kRealistic) {
+    SensorConfig stroke_clock = c.sensors;
+    stroke_clock.sample_rate = c.sensors.realistic.stroke_rate;
+    try {
+      TruthStride(c.scenario.output_rate, stroke_clock);
+    } catch (const std::invalid_argument& ex) {
+      throw InputError(SourceLocation{e.file, 0, 0}, "sensors.strokes.sample_rate", ex.what());
+    }
+  }
+  // Pressure transducers on a drive without hydraulics read the force through the areas.
+  c.sensors.areas.hydraulic = c.scenario.drive == DriveMode::kHydraulic;
+  for (int i = 0; i < 3; ++i) {
+    c.sensors.areas.cap[i] = c.model.cylinders[i].area_cap();
+    c.sensors.areas.rod[i] = c.model.cylinders[i].area_rod();
+  }
   const YAML::Node met = Apply(e.metrics, p, "metrics", tag);
   const YamlMap mm = MapOf(met, e.file, "metrics");
   c.metrics.event_margin = mm.getInRange("event_margin", 0.0, 1.0);
@@ -69,6 +84,7 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
   for (const EstimatorSpec& es : e.estimators) {
     const YAML::Node params = Apply(es.params, p, "estimators." + es.label, tag);
     const auto& names = EstimatorNames();
+    const std::string where = "estimators." + es.label;
     if (std::find(names.begin(), names.end(), es.name) == names.end()) {
       std::string known;
       for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
@@ -78,9 +94,15 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
     ResolvedEstimator r;
     r.label = es.label;
     r.name = es.name;
-    r.params = ReadEstimatorParams(MapOf(params, e.file, "estimators." + es.label + ".params"));
-    // The sensors' sample period is the estimators' sample period.
-    r.params.sample_period = 1.0 / c.sensors.sample_rate;
+    // The sensors' sample period is the estimators' (given before reading, so that the
+    // parameters' own checks, e.g. a cut-off below Nyquist, use it).
+    r.params = ReadParamsFor(es.name, MapOf(params, e.file, where + ".params"),
+                             1.0 / c.sensors.sample_rate);
+    if (c.sensors.set == SensorSet::kRealistic && r.params.accel_source == AccelSource::kMeasured) {
+      throw InputError(SourceLocation{e.file, 0, 0}, where + ".params.accel_source",
+                       "'measured' joint accelerations do not exist in the realistic sensor set "
+                       "(a machine has no joint-acceleration sensor): use differentiate");
+    }
     c.estimators.push_back(r);
   }
   c.seed = CaseSeed(e, id);

@@ -8,9 +8,64 @@
 
 namespace tiplab {
 
+const char* SensorSetName(SensorSet s) { return s == SensorSet::kPaper ? "paper" : "realistic"; }
+
+namespace {
+
+void ReadRealistic(const YamlMap& m, RealisticSensorConfig* r) {
+  const YamlMap st = m.getMap("strokes");
+  r->stroke_noise = st.getNonNegative("noise");
+  r->stroke_resolution = st.getNonNegative("resolution");
+  r->stroke_bias_sigma = st.getNonNegative("bias_sigma");
+  r->stroke_latency = st.getNonNegative("latency");
+  r->stroke_rate = st.getPositive("sample_rate");
+  st.finish();
+  const YamlMap im = m.getMap("imus");
+  const YamlSeq at = im.getSeq("at");
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const YamlValue v = at.at(i);
+    const std::string site = v.asString();
+    const char* names[4] = {"undercarriage", "upper", "boom", "arm"};
+    bool found = false;
+    for (int k = 0; k < 4; ++k) {
+      if (site != names[k]) continue;
+      if (r->imu_at[k]) v.fail("IMU site '" + site + "' listed twice");
+      r->imu_at[k] = found = true;
+    }
+    if (!found) v.fail("unknown IMU site '" + site + "' (known: undercarriage, upper, boom, arm)");
+  }
+  r->accel_bias_sigma = im.getNonNegative("accel_bias_sigma");
+  r->accel_scale_sigma = im.getInRange("accel_scale_sigma", 0.0, 0.1);
+  r->accel_noise_density = im.getNonNegative("accel_noise_density");
+  r->gyro_bias_sigma = im.getNonNegative("gyro_bias_sigma");
+  r->gyro_noise_density = im.getNonNegative("gyro_noise_density");
+  r->imu_bandwidth_hz = im.getPositive("bandwidth_hz");
+  im.finish();
+  const YamlMap sw = m.getMap("swing_encoder");
+  r->swing_noise = sw.getNonNegative("noise");
+  r->swing_resolution = sw.getNonNegative("resolution");
+  sw.finish();
+  const YamlMap pr = m.getMap("pressures");
+  r->pressures = pr.getBool("enabled");
+  r->pressure_noise = pr.getNonNegative("noise");
+  r->pressure_range = pr.getPositive("range");
+  pr.finish();
+}
+
+}  // namespace
+
 SensorConfig ReadSensorConfig(const YamlMap& m) {
   SensorConfig c;
+  c.set = m.getChoice("set", {"paper", "realistic"}) == "paper" ? SensorSet::kPaper
+                                                                : SensorSet::kRealistic;
   c.sample_rate = m.getPositive("sample_rate");
+  if (c.set == SensorSet::kRealistic) {
+    // No oracle channel: no joint accelerations, no attitude, no swing rates.
+    c.joint_accel = false;
+    ReadRealistic(m, &c.realistic);
+    m.finish();
+    return c;
+  }
   c.stroke_noise = m.getNonNegative("stroke_noise");
   c.stroke_resolution = m.getNonNegative("stroke_resolution");
   const std::vector<double> b = m.getDoubles("stroke_bias", 3);
@@ -54,6 +109,7 @@ std::size_t TruthStride(double truth_rate, const SensorConfig& c) {
 std::vector<SensorSample> SampleSensors(const std::vector<TruthRecord>& truth, double truth_rate,
                                         const SensorConfig& c, std::uint64_t seed,
                                         const ExcavatorKinematics* kin) {
+  if (c.set == SensorSet::kRealistic) return SampleRealisticSensors(truth, truth_rate, c, seed);
   const std::size_t stride = TruthStride(truth_rate, c);
   if (c.encoders && kin == nullptr) throw std::invalid_argument("encoders need the machine's kinematics");
   // One stream per channel: lengths 0-2, joint accelerations 3-5, IMU 6-9, encoders 10-12,
@@ -98,11 +154,13 @@ std::vector<SensorSample> SampleSensors(const std::vector<TruthRecord>& truth, d
     s.swing.rate = r.joints.swing_rate;
     s.swing.accel = r.joints.swing_accel;
     if (c.imu) {
+      // Attitude relative to gravity (W): the ground slope included.
+      const ImuTruth& u = r.imu[static_cast<int>(ImuSite::kUndercarriage)];
       s.has_imu = true;
-      s.imu.pitch = r.pitch + c.imu_angle_noise * rng[6].standardNormal();
-      s.imu.roll = r.roll + c.imu_angle_noise * rng[7].standardNormal();
-      s.imu.pitch_rate = r.pitch_rate + c.imu_rate_noise * rng[8].standardNormal();
-      s.imu.roll_rate = r.roll_rate + c.imu_rate_noise * rng[9].standardNormal();
+      s.imu.pitch = u.pitch + c.imu_angle_noise * rng[6].standardNormal();
+      s.imu.roll = u.roll + c.imu_angle_noise * rng[7].standardNormal();
+      s.imu.pitch_rate = u.pitch_rate + c.imu_rate_noise * rng[8].standardNormal();
+      s.imu.roll_rate = u.roll_rate + c.imu_rate_noise * rng[9].standardNormal();
     }
     if (c.upper_imu) {
       s.has_upper_imu = true;

@@ -76,7 +76,7 @@ TEST(Accuracy, KalmanZmpWarnsEarlierThanSczmp) {
     for (const std::string name : {"sczmp", "kalman_zmp"}) {
       EstimatorParams p;
       p.accel_source = AccelSource::kMeasured;
-      p.warning_threshold = threshold;
+      p.warning.threshold = threshold;
       auto est = MakeEstimator(name, p, kin);
       std::vector<Estimate> out;
       for (const auto& s : stream) out.push_back(est->update(s.sample));

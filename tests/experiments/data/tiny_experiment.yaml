@@ -7,6 +7,7 @@ model: ../../../models/paper_scale.yaml
 scenarios:
   - file: tiny_scenario.yaml
 sensors:
+  set: paper                  # the paper's idealisation (docs/estimators.md, "Sensor sets")
   sample_rate: 100
   stroke_noise: 1.0e-5
   stroke_resolution: 0.0
