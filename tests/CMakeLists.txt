@@ -91,6 +91,8 @@ set_tests_properties(Bundled.ModelsAndExperimentsValidate PROPERTIES LABELS quic
 tiplab_add_test(sensors_tests quick
   sensors/sensor_model_test.cpp
   sensors/realistic_sensors_test.cpp)
+tiplab_add_test(experiment_protocol_tests full
+  experiments/protocol_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full
   experiments/estimators_vs_truth_test.cpp
   experiments/slope_frame_test.cpp)

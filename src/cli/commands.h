@@ -16,5 +16,7 @@ Action AddRunCommand(CLI::App& app);
 Action AddMergeCommand(CLI::App& app);
 Action AddReportCommand(CLI::App& app);
 Action AddValidateCommand(CLI::App& app);
+Action AddTuneCommand(CLI::App& app);
+Action AddTradeoffCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   actions.push_back(tiplab::cli::AddMergeCommand(app));
   actions.push_back(tiplab::cli::AddReportCommand(app));
   actions.push_back(tiplab::cli::AddValidateCommand(app));
+  actions.push_back(tiplab::cli::AddTuneCommand(app));
+  actions.push_back(tiplab::cli::AddTradeoffCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

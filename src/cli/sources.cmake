@@ -3,6 +3,7 @@ target_sources(tiplab_cli PRIVATE
   cli/check_command.cpp
   cli/experiment_commands.cpp
   cli/simulate_command.cpp
+  cli/tune_command.cpp
   cli/validate_command.cpp
 )
 

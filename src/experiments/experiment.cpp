@@ -5,6 +5,7 @@
 
 #include "common/yaml_reader.h"
 #include "experiments/case_inputs.h"
+#include "experiments/protocol.h"
 #include "experiments/yaml_edit.h"
 
 namespace tiplab {
@@ -53,7 +54,26 @@ CaseId CaseOf(const ExperimentSpec& e, std::size_t index) {
   return id;
 }
 
-ExperimentSpec LoadExperiment(const std::string& path) {
+void ReadScenarioList(const YamlSeq& scenarios, const std::string& dir, const std::string& where,
+                      std::vector<YAML::Node>* out, std::vector<std::string>* sources) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const YamlMap s = scenarios.at(i).asMap();
+    if (s.has("file")) {
+      const std::string f = Resolve(dir, s.getString("file"));
+      s.finish();
+      const YamlMap sf = LoadYamlFile(f).asMap();
+      if (sf.getChoice("kind", {"scenario"}) != "scenario") sf.fail("not a scenario file");
+      out->push_back(YAML::Clone(sf.getMap("scenario").value().node()));
+      sf.finish();
+      sources->push_back(f);
+    } else {
+      out->push_back(YAML::Clone(s.value().node()));
+      sources->push_back(where + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+
+ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
   ExperimentSpec e;
   e.file = path;
   const std::string dir = DirOf(path);
@@ -74,21 +94,7 @@ ExperimentSpec LoadExperiment(const std::string& path) {
 
   const YamlSeq scenarios = top.getSeq("scenarios");
   if (scenarios.size() == 0) scenarios.fail("needs at least one scenario");
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const YamlMap s = scenarios.at(i).asMap();
-    if (s.has("file")) {
-      const std::string f = Resolve(dir, s.getString("file"));
-      s.finish();
-      const YamlMap sf = LoadYamlFile(f).asMap();
-      if (sf.getChoice("kind", {"scenario"}) != "scenario") sf.fail("not a scenario file");
-      e.scenarios.push_back(YAML::Clone(sf.getMap("scenario").value().node()));
-      sf.finish();
-      e.scenario_sources.push_back(f);
-    } else {
-      e.scenarios.push_back(YAML::Clone(s.value().node()));
-      e.scenario_sources.push_back(path + " scenarios[" + std::to_string(i) + "]");
-    }
-  }
+  ReadScenarioList(scenarios, dir, path + " scenarios", &e.scenarios, &e.scenario_sources);
   e.sensors = YAML::Clone(top.getMap("sensors").value().node());
   e.metrics = YAML::Clone(top.getMap("metrics").value().node());
 
@@ -113,6 +119,8 @@ ExperimentSpec LoadExperiment(const std::string& path) {
   e.seed_base = static_cast<std::uint64_t>(seeds.getIntInRange("base", 0, (1LL << 62)));
   e.seed_count = static_cast<int>(seeds.getIntInRange("count", 1, 1000000));
   seeds.finish();
+
+  ReadProtocol(top, dir, apply_tuned, &e);
 
   const YamlMap out = top.getMap("outputs");
   e.time_series = out.getBool("time_series");
@@ -202,6 +210,17 @@ ExperimentSpec LoadExperiment(const std::string& path) {
       id_c.point = static_cast<int>(p);
       id_c.index = (s * e.points.size() + p) * static_cast<std::size_t>(e.seed_count);
       ResolveCase(e, id_c);
+    }
+  }
+  if (!e.train_scenarios.empty()) {
+    const ExperimentSpec train = TrainSpec(e);
+    for (std::size_t s = 0; s < train.scenarios.size(); ++s) {
+      for (std::size_t p = 0; p < train.points.size(); ++p) {
+        CaseId id_c;
+        id_c.scenario = static_cast<int>(s);
+        id_c.point = static_cast<int>(p);
+        ResolveCase(train, id_c);
+      }
     }
   }
   return e;

@@ -1,0 +1,107 @@
+# The fair benchmark (issue 11; docs/experiments.md, "Fair protocol") with the paper's sensor
+# set, its idealisation, labelled so (exact strokes, noisy exact joint accelerations: not what a
+# machine has; fair_realistic.yaml is). Every estimator is tuned by `tiplab tune` on the train
+# set below (never the test set) with one objective for all, and scored on the test set
+# (`scenarios` x `seeds`) only.
+#   ./build/opt/tiplab tune experiments/fair_paper_sensors.yaml --out experiments/tuned/fair_paper_sensors
+#   ./build/opt/tiplab run experiments/fair_paper_sensors.yaml --out results/fair_paper_sensors
+kind: experiment
+name: fair_paper_sensors
+description: >
+  Fair protocol, the paper's sensors: the paper's Tables 3 and 4, the gentle case and the gentle
+  case facing 10 deg uphill (test), tuned on other motions, postures, payloads and grounds (train).
+model: ../models/paper_scale.yaml
+scenarios:                    # the test set: the only cases tiplab run scores
+  - file: scenarios/paper_table3_stable.yaml
+  - file: scenarios/paper_table4_unstable.yaml
+  - file: scenarios/paper_gentle.yaml
+  - name: gentle_uphill_10deg
+    duration: 3.0
+    settle_time: 1.0
+    output_rate: 1000
+    drive: hydraulic
+    integrator: {method: rk_merson, accuracy: 1.0e-6}
+    posture: {strokes: [0.020, 0.025, 0.020], swing_deg: 0}
+    commands:
+      boom: {type: sinusoid, amplitude: 0.075, frequency: 1.0, phase_deg: 0}
+      arm: {type: sinusoid, amplitude: 0.060, frequency: 1.0, phase_deg: 0}
+      bucket: {type: sinusoid, amplitude: 0.0125, frequency: 1.0, phase_deg: 0}
+    swing: {amplitude_deg: 0, frequency: 0}
+    ground: {slope_pitch_deg: -10.0, slope_roll_deg: 0, friction: true, damping: true}
+    payload: {mass: 0, com: [0, 0, 0]}
+seeds: {base: 20261213, count: 10}
+train:                        # the tuning set: other motions, postures, payloads, grounds, seeds
+  seeds: {base: 4242, count: 3}
+  scenarios:
+    - name: train_slow_large        # 0.8 Hz, phase-shifted arm, near the tipping amplitude
+      duration: 3.0
+      settle_time: 1.0
+      output_rate: 1000
+      drive: hydraulic
+      integrator: {method: rk_merson, accuracy: 1.0e-6}
+      posture: {strokes: [0.025, 0.020, 0.025], swing_deg: 0}
+      commands:
+        boom: {type: sinusoid, amplitude: 0.110, frequency: 0.8, phase_deg: 0}
+        arm: {type: sinusoid, amplitude: 0.090, frequency: 0.8, phase_deg: 30}
+        bucket: {type: sinusoid, amplitude: 0.020, frequency: 0.8, phase_deg: 0}
+      swing: {amplitude_deg: 0, frequency: 0}
+      ground: {slope_pitch_deg: 0, slope_roll_deg: 0, friction: true, damping: true}
+      payload: {mass: 0, com: [0, 0, 0]}
+    - name: train_payload_swing     # with a payload and a swing, side slope
+      duration: 3.0
+      settle_time: 1.0
+      output_rate: 1000
+      drive: hydraulic
+      integrator: {method: rk_merson, accuracy: 1.0e-6}
+      posture: {strokes: [0.020, 0.030, 0.015], swing_deg: 0}
+      commands:
+        boom: {type: sinusoid, amplitude: 0.060, frequency: 1.2, phase_deg: 0}
+        arm: {type: sinusoid, amplitude: 0.050, frequency: 1.2, phase_deg: 0}
+        bucket: {type: sinusoid, amplitude: 0.015, frequency: 1.2, phase_deg: 0}
+      swing: {amplitude_deg: 20, frequency: 0.4}
+      ground: {slope_pitch_deg: 0, slope_roll_deg: 5.0, friction: true, damping: true}
+      payload: {mass: 0.3, com: [0, 0, 0]}
+    - name: train_fast_downhill     # 1.4 Hz facing 6 deg downhill
+      duration: 3.0
+      settle_time: 1.0
+      output_rate: 1000
+      drive: hydraulic
+      integrator: {method: rk_merson, accuracy: 1.0e-6}
+      posture: {strokes: [0.020, 0.025, 0.020], swing_deg: 0}
+      commands:
+        boom: {type: sinusoid, amplitude: 0.090, frequency: 1.4, phase_deg: 0}
+        arm: {type: sinusoid, amplitude: 0.080, frequency: 1.4, phase_deg: 0}
+        bucket: {type: sinusoid, amplitude: 0.020, frequency: 1.4, phase_deg: 0}
+      swing: {amplitude_deg: 0, frequency: 0}
+      ground: {slope_pitch_deg: 6.0, slope_roll_deg: 0, friction: true, damping: true}
+      payload: {mass: 0, com: [0, 0, 0]}
+tuning:                       # J = margin RMSE + 0.02 FA/min + 1.0 missed/events - 0.05 lead [s]
+  false_alarm_penalty: 0.02
+  missed_penalty: 1.0
+  lead_reward: 0.05
+  passes: 2
+tuned_parameters: tuned/fair_paper_sensors/tuned_parameters.yaml
+sensors:
+  set: paper                  # the paper's idealisation: exact strokes, Gaussian noise on the
+  sample_rate: 100            # exact joint accelerations, exact swing rates, attitude IMU
+  stroke_noise: 0.0
+  stroke_resolution: 0.0
+  stroke_bias: [0, 0, 0]
+  joint_accel: true
+  joint_accel_noise: 2.0      # [assumption: 2 rad/s^2, 1 sigma], as paper_reproduction.yaml
+  imu: {enabled: true, angle_noise: 0.002, rate_noise: 0.01}
+estimators:
+  - {name: cog}
+  - name: zmp
+    params: {accel_source: measured}
+  - name: sczmp
+    params: {accel_source: measured, scope: {mode: kinematic}, filter: {type: butterworth2, cutoff_hz: 5.0}}
+  - {name: kalman_zmp}
+  - label: kalman_zmp_imu
+    name: kalman_zmp
+    params: {kalman: {use_imu: true}}
+  - label: kalman_zmp_rocking
+    name: kalman_zmp
+    params: {kalman: {use_imu: true, base_rocking: true}}
+metrics: {event_margin: 0.05, warning_horizon: 1.0}
+outputs: {time_series: false, truth_series: false, paper_claims: false}

@@ -1,0 +1,125 @@
+#include "experiments/protocol.h"
+
+#include <set>
+
+#include "experiments/output_files.h"
+#include "experiments/yaml_edit.h"
+
+namespace tiplab {
+namespace {
+
+std::string Resolve(const std::string& dir, const std::string& path) {
+  return (!path.empty() && path[0] == '/') ? path : dir + path;
+}
+
+void ApplyTuned(const YamlValue& where, const std::string& file, ExperimentSpec* e) {
+  const YamlMap t = LoadYamlFile(file).asMap();
+  if (t.getChoice("kind", {"tuned_parameters"}) != "tuned_parameters") t.fail("not a tuned file");
+  t.getString("experiment");  // informational: the experiment it was tuned for
+  const std::string model = t.getString("estimator_model");
+  if (model != EstimatorModelHash(*e)) {
+    t.get("estimator_model").fail("tuned for another estimator model (" + model +
+                                  "; this experiment's is " + EstimatorModelHash(*e) +
+                                  "): run tiplab tune again");
+  }
+  const YamlSeq ests = t.getSeq("estimators");
+  if (ests.size() != e->estimators.size()) {
+    ests.fail("tuned for another set of estimators (" + std::to_string(ests.size()) +
+              " estimators; the experiment has " + std::to_string(e->estimators.size()) + ")");
+  }
+  std::vector<EstimatorSpec> tuned;
+  for (std::size_t i = 0; i < ests.size(); ++i) {
+    const YamlMap m = ests.at(i).asMap();
+    const std::string label = m.getString("label"), name = m.getString("name");
+    const EstimatorSpec& es = e->estimators[i];
+    if (label != es.label || name != es.name) {
+      m.fail("tuned for another set of estimators: entry " + std::to_string(i) + " is '" + label +
+             "' (" + name + "), the experiment's is '" + es.label + "' (" + es.name + ")");
+    }
+    tuned.push_back(EstimatorSpec{es.label, es.name, YAML::Clone(m.getMap("params").value().node())});
+    m.finish();
+  }
+  t.finish();
+  // Swapped in, never assigned over: assigning a YAML::Node rewrites the node it shared.
+  e->estimators.swap(tuned);
+  (void)where;
+}
+
+}  // namespace
+
+std::string EstimatorModelHash(const ExperimentSpec& e) {
+  return HashText(CanonicalYaml(e.estimator_model));
+}
+
+void ReadProtocol(const YamlMap& top, const std::string& dir, bool apply_tuned, ExperimentSpec* e) {
+  if (const auto tr = top.find("train")) {
+    const YamlMap t = tr->asMap();
+    const YamlSeq sc = t.getSeq("scenarios");
+    if (sc.size() == 0) sc.fail("the train set needs at least one scenario");
+    ReadScenarioList(sc, dir, e->file + " train.scenarios", &e->train_scenarios,
+                     &e->train_scenario_sources);
+    const YamlMap seeds = t.getMap("seeds");
+    e->train_seed_base = static_cast<std::uint64_t>(seeds.getIntInRange("base", 0, (1LL << 62)));
+    e->train_seed_count = static_cast<int>(seeds.getIntInRange("count", 1, 100000));
+    if (e->train_seed_base == e->seed_base) {
+      seeds.get("base").fail("the train seeds must differ from the test seeds (seeds.base)");
+    }
+    seeds.finish();
+    // No test scenario may also be a train scenario (the same text, before any sweep).
+    std::set<std::string> test;
+    for (const auto& s : e->scenarios) test.insert(CanonicalYaml(s));
+    for (std::size_t i = 0; i < e->train_scenarios.size(); ++i) {
+      if (test.count(CanonicalYaml(e->train_scenarios[i]))) {
+        sc.at(i).fail("this train scenario (" + e->train_scenario_sources[i] +
+                      ") is also a test scenario: tuning on it would score on what was tuned");
+      }
+    }
+    t.finish();
+  }
+  if (const auto tu = top.find("tuning")) {
+    const YamlMap t = tu->asMap();
+    e->tuning.false_alarm_penalty = t.getNonNegative("false_alarm_penalty");
+    e->tuning.missed_penalty = t.getNonNegative("missed_penalty");
+    e->tuning.lead_reward = t.getNonNegative("lead_reward");
+    e->tuning.passes = static_cast<int>(t.getIntInRange("passes", 1, 10));
+    t.finish();
+  }
+  if (const auto tp = top.find("tuned_parameters")) {
+    e->tuned_file = Resolve(dir, tp->asString());
+    if (apply_tuned) ApplyTuned(*tp, e->tuned_file, e);
+  }
+}
+
+ExperimentSpec TrainSpec(const ExperimentSpec& e) {
+  // YAML::Node copies share their data and assigning to one rewrites the shared node (yaml-cpp
+  // semantics): the vector is cleared and refilled with deep copies, never assigned over.
+  ExperimentSpec t = e;
+  t.scenarios.clear();
+  for (const auto& s : e.train_scenarios) t.scenarios.push_back(YAML::Clone(s));
+  t.scenario_sources = e.train_scenario_sources;
+  t.seed_base = e.train_seed_base;
+  t.seed_count = e.train_seed_count;
+  t.train_scenarios.clear();
+  t.train_scenario_sources.clear();
+  t.name = e.name + " (train)";
+  return t;
+}
+
+std::string TunedParametersYaml(const ExperimentSpec& e, const std::vector<EstimatorSpec>& tuned,
+                                const std::vector<std::string>& comments) {
+  std::string out =
+      "# Written by tiplab tune from the train set of " + e.file +
+      " (never its test set).\n# The experiment's `tuned_parameters:` key reads it back.\n"
+      "kind: tuned_parameters\nexperiment: " + e.name + "\nestimator_model: " +
+      EstimatorModelHash(e) + "\nestimators:\n";
+  for (std::size_t i = 0; i < tuned.size(); ++i) {
+    YAML::Emitter em;
+    em << YAML::Flow << tuned[i].params;
+    if (i < comments.size()) out += "  # " + comments[i] + "\n";
+    out += "  - {label: " + tuned[i].label + ", name: " + tuned[i].name + ", params: " +
+           em.c_str() + "}\n";
+  }
+  return out;
+}
+
+}  // namespace tiplab

@@ -1,0 +1,188 @@
+// The train/test protocol (experiments/protocol.h), `tiplab tune` (tuning.h) and the warning
+// trade-off (warning_tradeoff.h) on tiny experiments written to a temporary folder.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "common/input_error.h"
+#include "experiments/case_data.h"
+#include "experiments/experiment.h"
+#include "experiments/protocol.h"
+#include "experiments/tuning.h"
+#include "experiments/warning_tradeoff.h"
+#include "experiments/yaml_edit.h"
+
+namespace tiplab {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kDir = fs::temp_directory_path() / ("tiplab_protocol_" + std::to_string(getpid()));
+
+// A short scenario (kinematic drive, 1.2 s at 500 Hz) with the given boom amplitude and slope.
+std::string Scenario(const std::string& name, double boom, double slope_deg) {
+  return "  - name: " + name +
+         "\n    duration: 1.2\n    settle_time: 0.3\n    output_rate: 500\n    drive: kinematic\n"
+         "    integrator: {method: rk_merson, accuracy: 1.0e-6}\n"
+         "    posture: {strokes: [0.020, 0.025, 0.020], swing_deg: 0}\n    commands:\n"
+         "      boom: {type: sinusoid, amplitude: " + std::to_string(boom) +
+         ", frequency: 1.0, phase_deg: 0}\n"
+         "      arm: {type: sinusoid, amplitude: 0.06, frequency: 1.0, phase_deg: 0}\n"
+         "      bucket: {type: hold}\n    swing: {amplitude_deg: 0, frequency: 0}\n"
+         "    ground: {slope_pitch_deg: " + std::to_string(slope_deg) +
+         ", slope_roll_deg: 0, friction: true, damping: true}\n"
+         "    payload: {mass: 0, com: [0, 0, 0]}\n";
+}
+
+struct Parts {
+  std::string test = Scenario("test_a", 0.075, 0.0) + Scenario("test_b", 0.10, -5.0);
+  std::string train = Scenario("train_a", 0.09, 3.0);
+  std::string train_seeds = "{base: 99, count: 2}";
+  std::string tuned;  // tuned_parameters line
+  std::string estimators =
+      "  - {name: cog}\n"
+      "  - name: sczmp\n    params: {accel_source: measured}\n"
+      "  - label: kalman_zmp_imu\n    name: kalman_zmp\n    params: {kalman: {use_imu: true}}\n";
+  std::string model = "paper_scale";
+};
+
+fs::path Write(const std::string& file, const Parts& p) {
+  fs::create_directories(kDir);
+  const fs::path path = kDir / file;
+  std::ofstream out(path);
+  out << "kind: experiment\nname: protocol_test\ndescription: test\nmodel: " << TIPLAB_SOURCE_DIR
+      << "/models/" << p.model << ".yaml\nscenarios:\n" << p.test
+      << "seeds: {base: 5, count: 2}\ntrain:\n  seeds: " << p.train_seeds << "\n  scenarios:\n"
+      << [&] {  // indent the train scenarios by two more spaces
+           std::string s, line;
+           std::istringstream in(p.train);
+           while (std::getline(in, line)) s += "  " + line + "\n";
+           return s;
+         }()
+      << "tuning: {false_alarm_penalty: 0.02, missed_penalty: 1.0, lead_reward: 0.05, passes: 1}\n"
+      << p.tuned
+      << "sensors:\n  set: paper\n  sample_rate: 100\n  stroke_noise: 0.0\n"
+         "  stroke_resolution: 0.0\n  stroke_bias: [0, 0, 0]\n  joint_accel: true\n"
+         "  joint_accel_noise: 2.0\n  imu: {enabled: true, angle_noise: 0.002, rate_noise: 0.01}\n"
+      << "estimators:\n" << p.estimators
+      << "metrics: {event_margin: 0.05, warning_horizon: 1.0}\n"
+         "outputs: {time_series: false, truth_series: false, paper_claims: false}\n";
+  return path;
+}
+
+std::string ErrorOf(const fs::path& file) {
+  try {
+    LoadExperiment(file.string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Tuning sees only the train set: its simulated ground truths are the train cases', none of
+// the test cases', and replacing the whole test set changes nothing it writes.
+TEST(Protocol, TuningNeverReadsATestCase) {
+  Parts a;
+  Parts b;
+  b.test = Scenario("test_c", 0.05, 8.0);
+  const ExperimentSpec ea = LoadExperiment(Write("a.yaml", a).string(), false);
+  const ExperimentSpec eb = LoadExperiment(Write("b.yaml", b).string(), false);
+  const TuneResult ra = TuneExperiment(ea, TuneOptions{(kDir / "tune_a").string(), 2});
+  // Loading and tuning left the test set as written (YAML nodes share data when copied).
+  EXPECT_EQ(ea.scenarios[0]["name"].as<std::string>(), "test_a");
+  EXPECT_EQ(ea.scenarios[1]["name"].as<std::string>(), "test_b");
+  const TuneResult rb = TuneExperiment(eb, TuneOptions{(kDir / "tune_b").string(), 2});
+  std::set<std::string> test_keys;
+  for (const ExperimentSpec* e : {&ea, &eb}) {
+    for (std::size_t i = 0; i < e->caseCount(); ++i) {
+      test_keys.insert(ResolveCase(*e, CaseOf(*e, i)).physical_key);
+    }
+  }
+  ASSERT_EQ(ra.truth_keys.size(), 1u);  // one train scenario, its seeds share the truth
+  EXPECT_EQ(ra.cases, 2u);
+  for (const auto& k : ra.truth_keys) EXPECT_EQ(test_keys.count(k), 0u);
+  EXPECT_EQ(ra.truth_keys, rb.truth_keys);
+  ASSERT_EQ(ra.tuned.size(), 3u);
+  for (std::size_t i = 0; i < ra.tuned.size(); ++i) {
+    EXPECT_EQ(CanonicalYaml(ra.tuned[i].params), CanonicalYaml(rb.tuned[i].params));
+    EXPECT_EQ(ra.objective_end[i], rb.objective_end[i]);
+    EXPECT_LE(ra.objective_end[i], ra.objective_start[i]);  // descent never goes up
+  }
+  std::ifstream la(kDir / "tune_a" / "tuning_log.csv"), lb(kDir / "tune_b" / "tuning_log.csv");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(la), {}),
+            std::string(std::istreambuf_iterator<char>(lb), {}));
+
+  // The tuned file reads back: tiplab run then uses the tuned parameters.
+  Parts c = a;
+  c.tuned = "tuned_parameters: " + (kDir / "tune_a" / "tuned_parameters.yaml").string() + "\n";
+  const ExperimentSpec ec = LoadExperiment(Write("c.yaml", c).string());
+  for (std::size_t i = 0; i < ra.tuned.size(); ++i) {
+    EXPECT_EQ(CanonicalYaml(ec.estimators[i].params), CanonicalYaml(ra.tuned[i].params));
+  }
+  // ... and is refused by another estimator set or another model.
+  Parts d = c;
+  d.estimators = "  - {name: cog}\n  - {name: zmp}\n  - {name: kalman_zmp}\n";
+  EXPECT_THAT(ErrorOf(Write("d.yaml", d)), ::testing::HasSubstr("another set of estimators"));
+  std::ifstream tf(kDir / "tune_a" / "tuned_parameters.yaml");
+  std::string tuned_text(std::istreambuf_iterator<char>(tf), {});
+  const std::size_t at = tuned_text.find("estimator_model: ");
+  ASSERT_NE(at, std::string::npos);
+  tuned_text.replace(at, tuned_text.find('\n', at) - at, "estimator_model: 0000000000000000");
+  std::ofstream(kDir / "other_model.yaml") << tuned_text;
+  Parts f = a;
+  f.tuned = "tuned_parameters: " + (kDir / "other_model.yaml").string() + "\n";
+  EXPECT_THAT(ErrorOf(Write("f.yaml", f)), ::testing::HasSubstr("another estimator model"));
+}
+
+TEST(Protocol, ATestScenarioInTrainOrSharedSeedsAreErrors) {
+  Parts a;
+  a.train = Scenario("test_a", 0.075, 0.0);  // the same text as a test scenario
+  EXPECT_THAT(ErrorOf(Write("dup.yaml", a)), ::testing::ContainsRegex(
+                                                 "dup.yaml:[0-9]+:[0-9]+.*also a test scenario"));
+  Parts b;
+  b.train_seeds = "{base: 5, count: 2}";
+  EXPECT_THAT(ErrorOf(Write("seeds.yaml", b)), ::testing::HasSubstr("must differ from the test"));
+  Parts c;
+  c.estimators = "  - name: zmp\n    params: {filter: {cutoff_hz: 10}}\n";
+  EXPECT_THAT(ErrorOf(Write("wrong.yaml", c)),
+              ::testing::HasSubstr("'filter' is not a parameter of estimator 'zmp'"));
+  Parts d;
+  d.tuned = "tuned_parameters: " + (kDir / "missing.yaml").string() + "\n";
+  EXPECT_NE(ErrorOf(Write("missing_tuned.yaml", d)), "");
+}
+
+// At the estimator's own threshold the trade-off recomputation reproduces its warnings.
+TEST(Protocol, TradeoffAtTheOwnThresholdReproducesTheWarnings) {
+  Parts a;
+  a.estimators =
+      "  - name: sczmp\n    params: {accel_source: measured, warning: {threshold: 0.3, "
+      "hysteresis: 0.05, debounce: 0.03}}\n";
+  const ExperimentSpec e = LoadExperiment(Write("t.yaml", a).string());
+  const auto cases = PrepareCases(e, 2);
+  int warnings = 0;
+  for (const PreparedCase& c : cases) {
+    const ResolvedEstimator& re = c.inputs.estimators[0];
+    const auto est = RunEstimatorOn(c, re.name, re.params);
+    const auto again = RewarnAt(est, re.params, 0.3);
+    for (std::size_t k = 0; k < est.size(); ++k) {
+      ASSERT_EQ(est[k].warning, again[k].warning) << k;
+      warnings += est[k].warning;
+    }
+  }
+  EXPECT_GT(warnings, 0);  // the comparison saw warnings
+  const auto points = WarningTradeoff(cases, {0.0, 0.3, 0.9});
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[0].label, "sczmp");
+  EXPECT_EQ(points[1].threshold, 0.3);
+}
+
+}  // namespace
+}  // namespace tiplab
