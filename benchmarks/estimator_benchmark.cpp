@@ -22,6 +22,9 @@ struct Fixture {
   ExcavatorModel model = LoadModel(std::string(TIPLAB_SOURCE_DIR) + "/models/paper_scale.yaml");
   ExcavatorKinematics kin{model};
   std::vector<SensorSample> stream;
+  // The same motion as the realistic sensor set delivers it: lengths, swing angle only, raw
+  // IMUs on U, S, boom, arm (specific force ~ gravity, the links' gyro rates); no accelerations.
+  std::vector<SensorSample> realistic;
 
   Fixture() {
     PortableRng rng(DeriveSeed(1, 0));
@@ -44,6 +47,16 @@ struct Fixture {
       for (int k = 0; k < 3; ++k) smp.joint_accel[k] = s.value.qdd[k] + rng.normal(0, 2.0);
       smp.swing = SwingState{0.3 * std::sin(t), 0.3 * std::cos(t), -0.3 * std::sin(t)};
       stream.push_back(smp);
+      SensorSample r = smp;
+      r.has_joint_accel = false;
+      r.has_swing_rates = false;
+      const double wy[4] = {0.0, 0.0, -s.value.qd[0], -s.value.qd[0] - s.value.qd[1]};
+      for (int k = 0; k < kNumImuSlots; ++k) {
+        r.imus[k].present = true;
+        r.imus[k].specific_force = Eigen::Vector3d(rng.normal(0, 0.01), 0, 9.80665);
+        r.imus[k].angular_rate = Eigen::Vector3d(rng.normal(0, 0.002), wy[k], 0.3 * std::cos(t));
+      }
+      realistic.push_back(r);
     }
   }
 };
@@ -69,6 +82,27 @@ void BM_Update(benchmark::State& state, std::string name, AccelSource source) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+
+// The realistic set's estimators (issue 11 aim: SCZMP under 1 us, the fused one under 5 us).
+void BM_UpdateRealistic(benchmark::State& state, std::string name, bool fused) {
+  const Fixture& f = TheFixture();
+  EstimatorParams p;
+  p.accel_source = AccelSource::kDifferentiate;
+  p.kalman.use_gyro_rates = p.kalman.use_imu = p.kalman.base_rocking = fused;
+  auto est = MakeEstimator(name, p, f.kin);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Estimate e = est->update(f.realistic[i]);
+    benchmark::DoNotOptimize(e);
+    if (++i == f.realistic.size()) {
+      i = 0;
+      est->reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_UpdateRealistic, sczmp, std::string("sczmp"), false);
+BENCHMARK_CAPTURE(BM_UpdateRealistic, kalman_zmp_fused, std::string("kalman_zmp"), true);
 
 BENCHMARK_CAPTURE(BM_Update, cog, std::string("cog"), AccelSource::kDifferentiate);
 BENCHMARK_CAPTURE(BM_Update, zmp_differentiate, std::string("zmp"), AccelSource::kDifferentiate);

@@ -4,7 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh opt
-for exp in paper_reproduction monte_carlo_small; do
+# fair_*: the fair protocol (docs/experiments.md); their tuned parameters are inputs under
+# experiments/tuned/ (retune with tiplab tune only when the train set or the grids change).
+for exp in paper_reproduction monte_carlo_small fair_realistic fair_paper_sensors; do
   tmp="$(mktemp -d)"
   ./build/opt/tiplab run "experiments/$exp.yaml" --out "$tmp/$exp" --quiet
   rm -rf "results/$exp"
@@ -13,6 +15,11 @@ for exp in paper_reproduction monte_carlo_small; do
     [ -f "$tmp/$exp/$f" ] && cp "$tmp/$exp/$f" "results/$exp/"
   done
   cp "$tmp/$exp"/plots/*.png "results/$exp/plots/" 2>/dev/null || true
+  case "$exp" in
+    fair_*)
+      ./build/opt/tiplab tradeoff "experiments/$exp.yaml" --out "results/$exp/tradeoff" > /dev/null
+      /usr/bin/python3 tools/plot_tradeoff.py "results/$exp/tradeoff" || true ;;
+  esac
   rm -rf "$tmp"
 done
 echo "results/ updated"
