@@ -120,6 +120,7 @@ ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
   e.seed_count = static_cast<int>(seeds.getIntInRange("count", 1, 1000000));
   seeds.finish();
 
+  const std::vector<EstimatorSpec> own_estimators = e.estimators;  // before a tuned file
   ReadProtocol(top, dir, apply_tuned, &e);
 
   const YamlMap out = top.getMap("outputs");
@@ -210,6 +211,21 @@ ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
       id_c.point = static_cast<int>(p);
       id_c.index = (s * e.points.size() + p) * static_cast<std::size_t>(e.seed_count);
       ResolveCase(e, id_c);
+    }
+  }
+  // The experiment's own estimator parameters (the tuning's start) must be valid too, also
+  // when a tuned file replaced them. Refilled, not assigned: assigning YAML nodes rewrites them.
+  if (!e.tuned_file.empty() && apply_tuned) {
+    ExperimentSpec own = e;
+    own.estimators.clear();
+    for (const EstimatorSpec& es : own_estimators) own.estimators.push_back(es);
+    for (std::size_t s = 0; s < own.scenarios.size(); ++s) {
+      for (std::size_t p = 0; p < own.points.size(); ++p) {
+        CaseId id_c;
+        id_c.scenario = static_cast<int>(s);
+        id_c.point = static_cast<int>(p);
+        ResolveCase(own, id_c);
+      }
     }
   }
   if (!e.train_scenarios.empty()) {

@@ -127,6 +127,13 @@ TEST(Protocol, TuningNeverReadsATestCase) {
   for (std::size_t i = 0; i < ra.tuned.size(); ++i) {
     EXPECT_EQ(CanonicalYaml(ec.estimators[i].params), CanonicalYaml(ra.tuned[i].params));
   }
+  // The experiment's own parameters are still checked when the tuned file replaces them.
+  Parts bad = c;
+  bad.estimators = "  - {name: cog}\n  - name: sczmp\n    params: {accel_source: measured, "
+                   "kalman: {jerk_psd: 1}}\n  - label: kalman_zmp_imu\n    name: kalman_zmp\n"
+                   "    params: {kalman: {use_imu: true}}\n";
+  EXPECT_THAT(ErrorOf(Write("bad_own.yaml", bad)),
+              ::testing::HasSubstr("'kalman' is not a parameter of estimator 'sczmp'"));
   // ... and is refused by another estimator set or another model.
   Parts d = c;
   d.estimators = "  - {name: cog}\n  - {name: zmp}\n  - {name: kalman_zmp}\n";
