@@ -27,6 +27,13 @@ namespace fs = std::filesystem;
 
 const fs::path kDir = fs::temp_directory_path() / ("tiplab_protocol_" + std::to_string(getpid()));
 
+// Removes the test folder when the program ends.
+class CleanUp : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(kDir); }
+};
+::testing::Environment* const kCleanUp = ::testing::AddGlobalTestEnvironment(new CleanUp);
+
 // A short scenario (kinematic drive, 1.2 s at 500 Hz) with the given boom amplitude and slope.
 std::string Scenario(const std::string& name, double boom, double slope_deg) {
   return "  - name: " + name +
