@@ -49,6 +49,8 @@ tiplab_add_test(estimation_tests quick
   estimation/determinism_test.cpp
   estimation/accuracy_test.cpp
   estimation/estimator_params_test.cpp
+  estimation/warning_logic_test.cpp
+  estimation/attitude_filter_test.cpp
   estimation/mass_kinematics_test.cpp
   estimation/sample_stream.cpp)
 tiplab_add_test(estimation_alloc_tests quick
@@ -114,9 +116,13 @@ tiplab_add_test(analysis_truth_tests full
 add_dependencies(analysis_truth_tests tiplab_cli)
 target_include_directories(analysis_truth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 tiplab_add_test(sensors_tests quick
-  sensors/sensor_model_test.cpp)
+  sensors/sensor_model_test.cpp
+  sensors/realistic_sensors_test.cpp)
+tiplab_add_test(experiment_protocol_tests full
+  experiments/protocol_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full
-  experiments/estimators_vs_truth_test.cpp)
+  experiments/estimators_vs_truth_test.cpp
+  experiments/slope_frame_test.cpp)
 
 # The excavator integrated by the isolated CVODE, and the integrator cross-check (reduced).
 tiplab_add_test(validation_excavator_tests full

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   actions.push_back(tiplab::cli::AddValidateCommand(app));
   actions.push_back(tiplab::cli::AddLiftChartCommand(app));
   actions.push_back(tiplab::cli::AddAnimateCommand(app));
+  actions.push_back(tiplab::cli::AddTuneCommand(app));
+  actions.push_back(tiplab::cli::AddTradeoffCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

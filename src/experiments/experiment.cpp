@@ -8,6 +8,7 @@
 #include "common/yaml_reader.h"
 #include "experiments/case_inputs.h"
 #include "experiments/output_files.h"
+#include "experiments/protocol.h"
 #include "experiments/yaml_edit.h"
 
 namespace tiplab {
@@ -103,10 +104,10 @@ std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_c
   return out;
 }
 
-// The text of a file, for parsing it afresh per case; an InputError if it cannot be read (at
-// `ref`, the key that names the file, when given).
-std::shared_ptr<const std::string> ReadText(const std::string& path,
-                                            const YamlValue* ref = nullptr) {
+
+}  // namespace
+
+std::shared_ptr<const std::string> ReadInputText(const std::string& path, const YamlValue* ref) {
   try {
     (void)LoadYamlFile(path);  // the same errors as every loader (missing, a folder, ...)
   } catch (const InputError& e) {
@@ -118,8 +119,6 @@ std::shared_ptr<const std::string> ReadText(const std::string& path,
   text << in.rdbuf();
   return std::make_shared<const std::string>(text.str());
 }
-
-}  // namespace
 
 Sweep Sweep::Base() {
   Sweep s;
@@ -217,11 +216,40 @@ CaseId CaseOf(const ExperimentSpec& e, std::size_t index) {
   return id;
 }
 
-ExperimentSpec LoadExperiment(const std::string& path) {
+ScenarioList ReadScenarioList(const YamlSeq& scenarios, const std::string& dir,
+                              const ExperimentSpec& e, const YamlKeys& list_keys) {
+  ScenarioList out;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const YamlMap s = scenarios.at(i).asMap();
+    if (s.has("file")) {
+      const std::string f = Resolve(dir, s.getString("file"));
+      s.finish();
+      const YamlValue fv = s.get("file");
+      auto text = ReadInputText(f, &fv);
+      const YamlMap sf = ParseYamlString(*text, f).asMap();
+      if (sf.getChoice("kind", {"scenario"}) != "scenario") sf.fail("not a scenario file");
+      out.scenarios.push_back(YAML::Clone(sf.getMap("scenario").value().node()));
+      sf.finish();
+      out.sources.push_back(f);
+      out.texts.push_back(text);
+      out.keys.push_back({"scenario"});
+    } else {
+      out.scenarios.push_back(YAML::Clone(s.value().node()));
+      out.sources.push_back(e.file);
+      out.texts.push_back(e.text);
+      YamlKeys keys = list_keys;
+      keys.push_back(std::to_string(i));
+      out.keys.push_back(keys);
+    }
+  }
+  return out;
+}
+
+ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
   ExperimentSpec e;
   e.file = path;
   const std::string dir = DirOf(path);
-  e.text = ReadText(path);
+  e.text = ReadInputText(path);
   const YamlValue root = ParseYamlString(*e.text, path);
   const YamlMap top = root.asMap();
   if (top.getChoice("kind", {"experiment"}) != "experiment") top.fail("not an experiment file");
@@ -229,11 +257,11 @@ ExperimentSpec LoadExperiment(const std::string& path) {
   e.description = top.getString("description");
   const YamlValue model_v = top.get("model");
   e.model_file = Resolve(dir, model_v.asString());
-  e.model_text = ReadText(e.model_file, &model_v);
+  e.model_text = ReadInputText(e.model_file, &model_v);
   e.model = ParseYamlString(*e.model_text, e.model_file).node();
   if (const auto em = top.find("estimator_model")) {
     e.estimator_model_file = Resolve(dir, em->asString());
-    e.estimator_model_text = ReadText(e.estimator_model_file, &*em);
+    e.estimator_model_text = ReadInputText(e.estimator_model_file, &*em);
   } else {
     e.estimator_model_file = e.model_file;
     e.estimator_model_text = e.model_text;
@@ -242,26 +270,12 @@ ExperimentSpec LoadExperiment(const std::string& path) {
 
   const YamlSeq scenarios = top.getSeq("scenarios");
   if (scenarios.size() == 0) scenarios.fail("needs at least one scenario");
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    const YamlMap s = scenarios.at(i).asMap();
-    if (s.has("file")) {
-      const std::string f = Resolve(dir, s.getString("file"));
-      s.finish();
-      const YamlValue fv = s.get("file");
-      auto text = ReadText(f, &fv);
-      const YamlMap sf = ParseYamlString(*text, f).asMap();
-      if (sf.getChoice("kind", {"scenario"}) != "scenario") sf.fail("not a scenario file");
-      e.scenarios.push_back(YAML::Clone(sf.getMap("scenario").value().node()));
-      sf.finish();
-      e.scenario_sources.push_back(f);
-      e.scenario_texts.push_back(text);
-      e.scenario_keys.push_back({"scenario"});
-    } else {
-      e.scenarios.push_back(YAML::Clone(s.value().node()));
-      e.scenario_sources.push_back(path);
-      e.scenario_texts.push_back(e.text);
-      e.scenario_keys.push_back({"scenarios", std::to_string(i)});
-    }
+  {
+    ScenarioList list = ReadScenarioList(scenarios, dir, e, {"scenarios"});
+    e.scenarios = std::move(list.scenarios);
+    e.scenario_sources = std::move(list.sources);
+    e.scenario_texts = std::move(list.texts);
+    e.scenario_keys = std::move(list.keys);
   }
   e.sensors = YAML::Clone(top.getMap("sensors").value().node());
   {
@@ -281,6 +295,9 @@ ExperimentSpec LoadExperiment(const std::string& path) {
     spec.label = m.has("label") ? m.getString("label") : spec.name;
     spec.params = m.has("params") ? YAML::Clone(m.getMap("params").value().node())
                                   : YAML::Node(YAML::NodeType::Map);
+    spec.params_text = e.text;
+    spec.params_file = path;
+    spec.params_keys = {"estimators", std::to_string(i), "params"};
     if (!labels.insert(spec.label).second) {
       m.fail("estimator label '" + spec.label + "' used twice (give each a distinct label)");
     }
@@ -292,6 +309,9 @@ ExperimentSpec LoadExperiment(const std::string& path) {
   e.seed_base = static_cast<std::uint64_t>(seeds.getIntInRange("base", 0, (1LL << 62)));
   e.seed_count = static_cast<int>(seeds.getIntInRange("count", 1, 1000000));
   seeds.finish();
+
+  const std::vector<EstimatorSpec> own_estimators = e.estimators;  // before a tuned file
+  ReadProtocol(top, dir, apply_tuned, &e);
 
   const YamlMap out = top.getMap("outputs");
   e.time_series = out.getBool("time_series");
@@ -430,6 +450,27 @@ ExperimentSpec LoadExperiment(const std::string& path) {
     id << "\ninput_file=" << file << ":" << HashText(content);
   }
   e.canonical = id.str();
+  // The experiment's own estimator parameters (the tuning's start) must be valid too, also
+  // when a tuned file replaced them; and so must the train cases. The same (scenario, point)
+  // pairs as above. Refilled, not assigned: assigning YAML nodes rewrites them.
+  const auto check_all = [&](const ExperimentSpec& spec) {
+    for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
+      for (std::size_t p : to_check) {
+        CaseId id_c;
+        id_c.scenario = static_cast<int>(s);
+        id_c.point = static_cast<int>(p);
+        id_c.index = (s * n_points + p) * static_cast<std::size_t>(spec.seed_count);
+        ResolveCase(spec, id_c);
+      }
+    }
+  };
+  if (!e.tuned_file.empty() && apply_tuned) {
+    ExperimentSpec own = e;
+    own.estimators.clear();
+    for (const EstimatorSpec& es : own_estimators) own.estimators.push_back(es);
+    check_all(own);
+  }
+  if (!e.train_scenarios.empty()) check_all(TrainSpec(e));
   return e;
 }
 
