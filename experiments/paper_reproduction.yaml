@@ -43,17 +43,17 @@ metrics:
 seeds: {base: 20261213, count: 3}     # few seeds: the matrix, not the noise, is what varies
 # The parameters the paper leaves open, as a condition matrix (docs/experiments.md, "Condition
 # matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions. The first value of
-# each axis is the scenarios' and model's own, so condition C0 is the unmodified case (the one
-# plotted).
+# the ground and frequency axes is the model's and scenarios' own, so condition C0 is the
+# unmodified case (the one plotted).
 conditions:
   axes:
-    - name: ground             # today's Winkler ground p = k d (models/paper_scale.yaml ground:)
+    - name: ground             # grounds by name (docs/model.md, "Grounds")
       values:
-        - {label: mat, set: {model.ground.stiffness: 1.0e8}}              # the model's default
-        - {label: stiff mat, set: {model.ground.stiffness: 1.5e8}}        # the mat, 1.5 x stiffer
-        - {label: rigid-like, set: {model.ground.stiffness: 1.0e10}}      # a concrete floor
-        - {label: firm soil, set: {model.ground.stiffness: 3.0e7}}
-        - {label: soft soil, set: {model.ground.stiffness: 1.0e7}}
+        - {label: rigid, set: {}}                                          # the model's own: the lab floor
+        - {label: stiff mat, set: {model.ground: {type: elastic, stiffness: 2.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}
+        - {label: mat, set: {model.ground: {type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}
+        - {label: lete_sand, set: {model.ground: {type: soil, name: lete_sand, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}}}
+        - {label: clayey_loam, set: {model.ground: {type: soil, name: clayey_loam, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}}}
     - name: frequency          # of the sinusoidal cylinder velocities (not in the paper)
       values:
         - label: 1 Hz          # the scenarios' own
@@ -63,8 +63,8 @@ conditions:
           set: {scenario.commands.boom.frequency: 0.7, scenario.commands.arm.frequency: 0.7,
                 scenario.commands.bucket.frequency: 0.7,
                 scenario.posture.strokes: [0.002, 0.005, 0.020]}
-    - name: contact            # contact refinement: grid points along each track
-      values:
-        - {label: default, set: {model.undercarriage.contact_points_along: 20}}
-        - {label: finer, set: {model.undercarriage.contact_points_along: 40}}
+    - name: contact            # contact refinement: soil-memory sections along each track
+      values:                  # (exact for the elastic grounds whatever the count)
+        - {label: default, set: {model.undercarriage.contact_sections: 16}}
+        - {label: finer, set: {model.undercarriage.contact_sections: 64}}
 outputs: {time_series: true, truth_series: true, paper_claims: true}

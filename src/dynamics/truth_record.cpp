@@ -47,24 +47,24 @@ const char* kBodyNames[kNumBodies] = {"undercarriage", "upper", "boom", "arm",
 
 // Edge loading: every loaded point of the grid in the front (rear) row, or on one side's outer
 // line of points (largest |y| of that side): the contact CoP then lies on that edge.
-SupportEdge EdgeLoadOf(const std::vector<ContactPoint>& points, const std::vector<Vec3>& f,
+SupportEdge EdgeLoadOf(const std::vector<ReadoutPoint>& points, const std::vector<double>& normal,
                        int rows) {
   double y_min = 0, y_max = 0;
-  for (const ContactPoint& c : points) {
-    y_min = std::min(y_min, c.p_U[1]);
-    y_max = std::max(y_max, c.p_U[1]);
+  for (const ReadoutPoint& c : points) {
+    y_min = std::min(y_min, c.y);
+    y_max = std::max(y_max, c.y);
   }
-  // The grid's y values are computed once per line, so points of one line share their y
-  // exactly; the tolerance only guards against a future grid built with rounding.
+  // The readout grid's y values are computed once per line, so points of one line share their
+  // y exactly; the tolerance only guards against a future grid built with rounding.
   constexpr double kSameLine = 1e-12;  // [m]
   bool any = false, front = true, rear = true, left = true, right = true;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    if (!(f[i][2] > 0)) continue;
+  for (std::size_t i = 0; i < normal.size(); ++i) {
+    if (!(normal[i] > 0)) continue;
     any = true;
     front = front && points[i].row == rows - 1;
     rear = rear && points[i].row == 0;
-    left = left && std::abs(points[i].p_U[1] - y_max) < kSameLine;
-    right = right && std::abs(points[i].p_U[1] - y_min) < kSameLine;
+    left = left && std::abs(points[i].y - y_max) < kSameLine;
+    right = right && std::abs(points[i].y - y_min) < kSameLine;
   }
   if (!any) return SupportEdge::kNone;
   if (front) return SupportEdge::kFront;
@@ -86,9 +86,9 @@ void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_
                           const Eigen::Vector3d& w_u_W, const std::vector<BodyMass>& bodies,
                           TruthRecord* r) {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
-  for (const ContactPoint& c : sys.contactPoints()) {
-    x_min = std::min(x_min, c.p_U[0]), x_max = std::max(x_max, c.p_U[0]);
-    y_min = std::min(y_min, c.p_U[1]), y_max = std::max(y_max, c.p_U[1]);
+  for (const ReadoutPoint& c : sys.contact().readoutPoints()) {
+    x_min = std::min(x_min, c.x), x_max = std::max(x_max, c.x);
+    y_min = std::min(y_min, c.y), y_max = std::max(y_max, c.y);
   }
   const auto w = [&x_wu](double x, double y) { return ToEigen(x_wu * Vec3(x, y, 0)); };
   const auto dir = [&x_wu](double x, double y) { return ToEigen(x_wu.R() * Vec3(x, y, 0)); };
@@ -162,26 +162,20 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   TruthRecord r;
   r.t = s.getTime();
 
-  // Contact wrench about W's origin, with each force at the point where it acts on U.
-  std::vector<Vec3> f, p;
-  sys.calcContactForces(s, f, p);
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  const auto& points = sys.contactPoints();
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const Eigen::Vector3d fi = ToEigen(f[i]), pi = ToEigen(p[i]);
-    force += fi;
-    moment += pi.cross(fi);
-    if (fi.z() > 0) {
-      ++r.points_in_contact;
-      (points[i].track == 0 ? r.normal_right : r.normal_left) += fi.z();
-      const int row = points[i].row;
-      if (r.first_loaded_row < 0 || row < r.first_loaded_row) r.first_loaded_row = row;
-      r.last_loaded_row = std::max(r.last_loaded_row, row);
-    }
-  }
+  // Contact wrench about W's origin: the track contact's wrench about U's origin, shifted.
+  const ContactWrench cw = sys.calcContactWrench(s);
+  const SimTK::Vec3& p_wu = sys.body(BodyIndex::kUndercarriage).getBodyTransform(s).p();
+  const Eigen::Vector3d force = cw.f_W;
+  const Eigen::Vector3d moment = cw.m_Uo_W + ToEigen(p_wu).cross(force);
+  r.normal_right = cw.track[0].normal;
+  r.normal_left = cw.track[1].normal;
+  const ContactReadout ro = sys.contactReadout(s);
+  r.points_in_contact = ro.points_in_contact;
+  r.first_loaded_row = ro.first_loaded_row;
+  r.last_loaded_row = ro.last_loaded_row;
   r.rear_edge_loaded = r.first_loaded_row == 0;
-  r.front_edge_loaded = r.last_loaded_row == sys.rowsPerTrack() - 1;
-  r.edge_load = EdgeLoadOf(points, f, sys.rowsPerTrack());
+  r.front_edge_loaded = r.last_loaded_row == sys.contact().rows() - 1;
+  r.edge_load = EdgeLoadOf(sys.contact().readoutPoints(), ro.point_normal, sys.contact().rows());
   r.contact_force_W = force;
   r.cop_W = force.z() > 0 ? PlanePoint0(force, moment) : Eigen::Vector2d(NAN, NAN);
 
