@@ -154,6 +154,18 @@ TEST(Protocol, TuningNeverReadsATestCase) {
   Parts f = a;
   f.tuned = "tuned_parameters: " + (kDir / "other_model.yaml").string() + "\n";
   EXPECT_THAT(ErrorOf(Write("f.yaml", f)), ::testing::HasSubstr("another estimator model"));
+  // A bad parameter in the tuned file is reported at its line in the tuned file.
+  std::ifstream tf2(kDir / "tune_a" / "tuned_parameters.yaml");
+  std::string bad_tuned(std::istreambuf_iterator<char>(tf2), {});
+  const std::size_t sc = bad_tuned.find("name: sczmp, params: {");
+  ASSERT_NE(sc, std::string::npos);
+  bad_tuned.insert(sc + std::string("name: sczmp, params: {").size(), "kalman: {jerk_psd: 1}, ");
+  std::ofstream(kDir / "bad_tuned.yaml") << bad_tuned;
+  Parts g = a;
+  g.tuned = "tuned_parameters: " + (kDir / "bad_tuned.yaml").string() + "\n";
+  EXPECT_THAT(ErrorOf(Write("g.yaml", g)),
+              ::testing::ContainsRegex("bad_tuned.yaml:[0-9]+:[0-9]+: .*'kalman' is not a "
+                                       "parameter of estimator 'sczmp'"));
 }
 
 TEST(Protocol, ATestScenarioInTrainOrSharedSeedsAreErrors) {
