@@ -18,5 +18,7 @@ Action AddReportCommand(CLI::App& app);
 Action AddValidateCommand(CLI::App& app);
 Action AddLiftChartCommand(CLI::App& app);
 Action AddAnimateCommand(CLI::App& app);
+Action AddTuneCommand(CLI::App& app);
+Action AddTradeoffCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

@@ -42,6 +42,13 @@ class CaseSources {
                       const std::string& root) const {
     return apply(FreshNode(text, file, keys), root);
   }
+  // The same, or an empty map where the text has no such node.
+  YAML::Node fromTextOrMap(const std::string& text, const std::string& file, const YamlKeys& keys,
+                           const std::string& root) const {
+    YAML::Node n = FreshNode(text, file, keys);
+    if (!n || n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
+    return apply(n, root);
+  }
 
   // Runs `read`; an input error on a swept value (or inside one) is re-addressed to the value's
   // place in the experiment file; any other error under a swept root names the case.
@@ -171,6 +178,24 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
     throw InputError(SourceLocation{e.file, rate.Mark().line + 1, rate.Mark().column + 1},
                      "sensors.sample_rate", ex.what());
   }
+  if (c.sensors.set == SensorSet::kRealistic) {
+    SensorConfig stroke_clock = c.sensors;
+    stroke_clock.sample_rate = c.sensors.realistic.stroke_rate;
+    try {
+      TruthStride(c.scenario.output_rate, stroke_clock);
+    } catch (const std::invalid_argument& ex) {
+      const YAML::Node rate = sens["strokes"] ? sens["strokes"]["sample_rate"] : YAML::Node();
+      throw InputError(rate ? SourceLocation{e.file, rate.Mark().line + 1, rate.Mark().column + 1}
+                            : SourceLocation{e.file, 0, 0},
+                       "sensors.strokes.sample_rate", ex.what());
+    }
+  }
+  // Pressure transducers on a drive without hydraulics read the force through the areas.
+  c.sensors.areas.hydraulic = c.scenario.drive == DriveMode::kHydraulic;
+  for (int i = 0; i < 3; ++i) {
+    c.sensors.areas.cap[i] = c.model.cylinders[i].area_cap();
+    c.sensors.areas.rod[i] = c.model.cylinders[i].area_rod();
+  }
   const YAML::Node met = src.fromExperiment({"metrics"}, "metrics");
   c.metrics = src.attributed("metrics", same, [&] {
     return ReadMetricsConfig(MapOf(met, e.file, "metrics"));
@@ -186,20 +211,39 @@ CaseInputs ResolveCase(const ExperimentSpec& e, const CaseId& id) {
       throw InputError(SourceLocation{e.file, name.Mark().line + 1, name.Mark().column + 1},
                        root + ".name", "unknown estimator '" + es.name + "' (known: " + known + ")");
     }
-    const YAML::Node params = src.fromExperimentOrMap({"estimators", std::to_string(k), "params"}, root);
+    // From the experiment file, or from the tuned file that replaced the experiment's params.
+    const std::string& params_file = es.params_text ? es.params_file : e.file;
+    const YAML::Node params =
+        es.params_text
+            ? src.fromTextOrMap(*es.params_text, es.params_file, es.params_keys, root)
+            : src.fromExperimentOrMap({"estimators", std::to_string(k), "params"}, root);
     ResolvedEstimator r;
     r.label = es.label;
     r.name = es.name;
     // Sweep paths name estimators.<label>.<param>; the reader's keys ...<label>.params.<param>.
+    // The sensors' sample period is the estimators' (given before reading, so that the
+    // parameters' own checks, e.g. a cut-off below Nyquist, use it).
     const std::string with = root + ".params";
     r.params = src.attributed(
         root,
         [&](std::string key) {
           return key.compare(0, with.size(), with) == 0 ? root + key.substr(with.size()) : key;
         },
-        [&] { return ReadEstimatorParams(MapOf(params, e.file, with)); });
-    // The sensors' sample period is the estimators' sample period.
-    r.params.sample_period = 1.0 / c.sensors.sample_rate;
+        [&] {
+          const EstimatorParams ep = ReadParamsFor(es.name, MapOf(params, params_file, with),
+                                                   1.0 / c.sensors.sample_rate);
+          if (c.sensors.set == SensorSet::kRealistic && ep.accel_source == AccelSource::kMeasured) {
+            const YAML::Node& all = params;
+            const YAML::Mark m = all["accel_source"] ? all["accel_source"].Mark()
+                                                     : YAML::Mark::null_mark();
+            throw InputError(SourceLocation{params_file, m.line >= 0 ? m.line + 1 : 0,
+                                            m.line >= 0 ? m.column + 1 : 0},
+                             with + ".accel_source",
+                             "'measured' joint accelerations do not exist in the realistic sensor "
+                             "set (a machine has no joint-acceleration sensor): use differentiate");
+          }
+          return ep;
+        });
     c.estimators.push_back(r);
   }
   c.seed = CaseSeed(e, id);

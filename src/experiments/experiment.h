@@ -12,19 +12,26 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "common/yaml_reader.h"
 
 namespace tiplab {
-
-struct EstimatorSpec {
-  std::string label;  // unique within the experiment; the name by default
-  std::string name;   // estimator type (cog, zmp, sczmp, kalman_zmp)
-  YAML::Node params;  // its parameter map (may be empty)
-};
 
 // Where a node stands in a YAML text: the keys from its root ("scenarios", "0", ...). Inputs
 // are parsed afresh from their text for each case, so that every node keeps its line and column
 // (yaml-cpp's Clone drops them) and no node is shared between threads.
 using YamlKeys = std::vector<std::string>;
+
+struct EstimatorSpec {
+  std::string label;  // unique within the experiment; the name by default
+  std::string name;   // estimator type (cog, zmp, sczmp, kalman_zmp)
+  YAML::Node params;  // its parameter map (may be empty)
+  // The text each case parses `params` from afresh, its file and the keys of the map in it: the
+  // experiment file at {"estimators", i, "params"}, or a tuned file that replaced the params
+  // (its errors then point into the tuned file). A null text: the experiment file's entry i.
+  std::shared_ptr<const std::string> params_text;
+  std::string params_file;
+  YamlKeys params_keys;
+};
 
 // One value a sweep point sets: the dotted path it sets, the value, and where the value stands
 // in the experiment file.
@@ -80,6 +87,16 @@ class Sweep {
   std::vector<Condition> conditions_;  // empty: no condition matrix
 };
 
+// The tuning objective of `tiplab tune` (docs/experiments.md, "Fair protocol"), per estimator
+// over the train cases: J = mean margin RMSE + false_alarm_penalty * false alarms per minute
+// + missed_penalty * missed events / events - lead_reward * mean lead time [s].
+struct TuningConfig {
+  double false_alarm_penalty = 0.02;
+  double missed_penalty = 1.0;
+  double lead_reward = 0.05;
+  int passes = 2;  // coordinate-descent passes over the estimator's parameter grid
+};
+
 struct ExperimentSpec {
   std::string name, description;
   std::string file;   // the experiment file
@@ -107,6 +124,16 @@ struct ExperimentSpec {
   bool truth_series = true;        // write each ground truth's CSV
   bool paper_claims = false;       // write claims.md (paper reproduction)
   std::string canonical;           // canonical text of everything above (identity of results)
+  // Train/test protocol: `scenarios` x `seeds` are the test set, the only cases `tiplab run`
+  // scores; the train set is what `tiplab tune` tunes on (empty: no protocol).
+  std::vector<YAML::Node> train_scenarios;
+  std::vector<std::string> train_scenario_sources;
+  std::vector<std::shared_ptr<const std::string>> train_scenario_texts;  // as scenario_texts
+  std::vector<YamlKeys> train_scenario_keys;                             // as scenario_keys
+  std::uint64_t train_seed_base = 0;
+  int train_seed_count = 0;
+  TuningConfig tuning;
+  std::string tuned_file;  // tuned_parameters: its params replaced the estimators' ("" none)
 
   std::size_t caseCount() const {
     return scenarios.size() * points.size() * static_cast<std::size_t>(seed_count);
@@ -130,7 +157,29 @@ constexpr std::size_t kFullCheckLimit = 1000;
 YAML::Node FreshNode(const std::string& text, const std::string& file, const YamlKeys& keys);
 
 // Loads and validates (including every case's resolved model, scenario, sensors and estimator
-// parameters). Throws InputError.
-ExperimentSpec LoadExperiment(const std::string& path);
+// parameters). With apply_tuned, a `tuned_parameters` file replaces the estimators' params
+// (`tiplab tune` loads without). Throws InputError.
+ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned = true);
+
+// A scenario list (`scenarios:`, `train.scenarios:`): inline maps or {file: ...} entries.
+// `list_keys` are the list's keys in the experiment file `e.file` (text `e.text`); appends per
+// scenario its map, source file, text and keys in that text (what ResolveCase parses).
+struct ScenarioList {
+  std::vector<YAML::Node> scenarios;
+  std::vector<std::string> sources;
+  std::vector<std::shared_ptr<const std::string>> texts;
+  std::vector<YamlKeys> keys;
+};
+ScenarioList ReadScenarioList(const YamlSeq& seq, const std::string& dir,
+                              const ExperimentSpec& e, const YamlKeys& list_keys);
+
+// The text of a file, for parsing it afresh per case; an InputError if it cannot be read (at
+// `ref`, the key that names the file, when given).
+std::shared_ptr<const std::string> ReadInputText(const std::string& path,
+                                                 const YamlValue* ref = nullptr);
+
+// The experiment with its train set in place of the test set (scenarios, seeds): what
+// `tiplab tune` resolves and simulates. Requires a train set.
+ExperimentSpec TrainSpec(const ExperimentSpec& e);
 
 }  // namespace tiplab

@@ -169,12 +169,12 @@ TEST_F(RunnerTest, InputErrorsAreClearAndExitTwo) {
       {"seeds: {base: 7, count: 3}", "seeds: {base: 7, count: 3, colour: red}", "seeds.colour: unknown key"},
       {"sample_rate: 100", "sample_rate: 300", "does not divide the ground truth's output rate"},
       {"event: no_return", "event: cop_margin",
-       "variant.yaml:22:18: metrics.event: unknown value 'cop_margin' (expected one of: "
+       "variant.yaml:23:18: metrics.event: unknown value 'cop_margin' (expected one of: "
        "front_liftoff, rear_liftoff, edge_loading, no_return, no_return_dynamic, tipover)"},
       {"warning_horizon: 1.0", "warning_horizon: -1.0",
-       "variant.yaml:22:46: metrics.warning_horizon: must be positive, got -1.0"},
+       "variant.yaml:23:46: metrics.warning_horizon: must be positive, got -1.0"},
       {"sweep:", kTwoGrounds + "  max_cases: 20\nsweep:",
-       "variant.yaml:26:3: conditions: the condition matrix has more than max_cases = 20 cases "
+       "variant.yaml:27:3: conditions: the condition matrix has more than max_cases = 20 cases "
        "(2 conditions x 12 cases each)"},
       {"sweep:", kTwoGrounds + "        - {label: b, set: {model.ground: {type: elastic, stiffness: 3.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}\nsweep:",
        "conditions.axes[0].values[2]: condition value 'b' used twice on axis 'ground'"},
