@@ -4,16 +4,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "analysis/lift_chart.h"
 #include "analysis/lift_chart_report.h"
 #include "analysis/lift_verification_report.h"
 #include "cli/commands.h"
 #include "common/build_info.h"
+#include "common/files.h"
 #include "common/input_error.h"
 #include "common/yaml_reader.h"
 #include "experiments/output_files.h"
@@ -40,17 +39,10 @@ void CheckAxis(const char* option, const std::vector<double>& v, bool positive) 
   }
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The model with its ground replaced by a named one: `rigid`, `elastic:<stiffness in Pa/m>` or a
 // soil of the Bekker-Wong table (docs/model.md, "Grounds"), loaded and checked as a model file.
 ExcavatorModel WithGround(const std::string& model_file, const std::string& ground) {
-  YAML::Node root = ParseYamlString(ReadText(model_file), model_file).node();
+  YAML::Node root = ParseYamlString(ReadWholeFile(model_file), model_file).node();
   YAML::Node g(YAML::NodeType::Map);
   YAML::Node friction(YAML::NodeType::Map);
   friction["model"] = "bristle";
@@ -146,7 +138,7 @@ Action AddLiftChartCommand(CLI::App& app) {
       }
       fs::create_directories(o->out);
       const LiftChart chart = ComputeLiftChart(model, grid, opts);
-      const std::string model_text = ReadText(o->model);
+      const std::string model_text = ReadWholeFile(o->model);
       WriteFileAtomically(o->out + "/model.yaml", model_text);
       WriteFileAtomically(o->out + "/liftchart.csv", LiftChartCsv(chart));
       WriteFileAtomically(o->out + "/liftchart.md", LiftChartMarkdown(chart));

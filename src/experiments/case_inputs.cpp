@@ -22,7 +22,7 @@ class CaseSources {
       : e_(e), id_(id), point_(e.points.at(static_cast<std::size_t>(id.point))) {
     tag_ = "case " + std::to_string(id.index) + ": " + point_.label;
     const YAML::Node exp = ParseYamlString(*e.text, e.file).node();
-    for (const SweepSetting& s : point_.settings) values_.push_back(Walk(exp, s.source));
+    for (const SweepSetting& s : point_.settings) values_.push_back(WalkYaml(exp, s.source));
     experiment_ = exp;
   }
 
@@ -30,11 +30,11 @@ class CaseSources {
 
   // The node at `keys` of the experiment file, with the settings under `root.` applied.
   YAML::Node fromExperiment(const YamlKeys& keys, const std::string& root) const {
-    return apply(Walk(experiment_, keys), root);
+    return apply(WalkYaml(experiment_, keys), root);
   }
   // The same, or an empty map where the file has no such node.
   YAML::Node fromExperimentOrMap(const YamlKeys& keys, const std::string& root) const {
-    YAML::Node n = Walk(experiment_, keys);
+    YAML::Node n = WalkYaml(experiment_, keys);
     if (!n || n.IsNull()) n = YAML::Node(YAML::NodeType::Map);
     return apply(n, root);
   }
@@ -84,21 +84,6 @@ class CaseSources {
   }
 
  private:
-  static YAML::Node Walk(YAML::Node node, const YamlKeys& keys) {
-    for (const std::string& k : keys) {
-      YAML::Node next;
-      if (node.IsSequence()) {
-        next = node[std::stoul(k)];
-      } else {
-        for (auto it = node.begin(); it != node.end(); ++it) {
-          if (it->first.Scalar() == k) next = it->second;
-        }
-      }
-      node.reset(next);
-    }
-    return node;
-  }
-
   YAML::Node apply(YAML::Node node, const std::string& root) const {
     const std::string prefix = root + ".";
     for (std::size_t i = 0; i < point_.settings.size(); ++i) {

@@ -190,8 +190,7 @@ SweepPoint Sweep::innerAt(std::size_t index) const {
   return p;
 }
 
-YAML::Node FreshNode(const std::string& text, const std::string& file, const YamlKeys& keys) {
-  YAML::Node node = ParseYamlString(text, file).node();
+YAML::Node WalkYaml(YAML::Node node, const YamlKeys& keys) {
   for (const std::string& k : keys) {
     YAML::Node next;
     if (node.IsSequence()) {
@@ -204,6 +203,10 @@ YAML::Node FreshNode(const std::string& text, const std::string& file, const Yam
     node.reset(next);
   }
   return node;
+}
+
+YAML::Node FreshNode(const std::string& text, const std::string& file, const YamlKeys& keys) {
+  return WalkYaml(ParseYamlString(text, file).node(), keys);
 }
 
 CaseId CaseOf(const ExperimentSpec& e, std::size_t index) {

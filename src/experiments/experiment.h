@@ -153,6 +153,8 @@ constexpr std::size_t kMaxCasesLimit = 1000000;
 // 5 ms each); beyond it, each axis value at least once, and the rest when their cases run.
 constexpr std::size_t kFullCheckLimit = 1000;
 
+// The node at `keys` below `node` (sequence keys are indices); an undefined node when absent.
+YAML::Node WalkYaml(YAML::Node node, const YamlKeys& keys);
 // The node at `keys` in a fresh parse of `text` (named `file` in messages).
 YAML::Node FreshNode(const std::string& text, const std::string& file, const YamlKeys& keys);
 

@@ -65,8 +65,8 @@ std::vector<std::string> ModelWarnings(const ExcavatorModel& m) {
   const auto ref = kin.completeLinkage(MechanismState{});
   if (!ref.ok()) return out;
   const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
-  const double hx = 0.5 * m.undercarriage.track_length;
-  const double hy = 0.5 * (m.undercarriage.gauge + m.undercarriage.shoe_width);
+  const SupportRectangle support = SupportOf(m);
+  const double hx = support.half_length, hy = support.half_width;
   const double margin = std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())});
   if (margin < 0) {
     out.push_back(fmt::format(
