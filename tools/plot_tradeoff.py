@@ -23,7 +23,14 @@ def main(folder):
             ax.annotate(r["threshold"], (xi, yi), fontsize=6)
     ax.set_xlabel("false alarms per minute")
     ax.set_ylabel("mean lead time of warned events [s]")
-    ax.set_title("Warning trade-off (threshold along each curve)")
+    events = max(int(float(r["events"])) for r in rows)
+    if events == 0:
+        # No tip-over event in the scored cases: there is no lead time to trade; every warning
+        # is a false alarm. Say so instead of drawing flat curves at zero.
+        ax.set_title("Warning trade-off: NO events in these cases (lead time undefined;\n"
+                     "every warning is a false alarm)", fontsize=9)
+    else:
+        ax.set_title(f"Warning trade-off (threshold along each curve; {events} events)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
