@@ -1,5 +1,6 @@
 // Subcommands of the tiplab program. Each registers its options on the CLI11 app and returns
-// the process exit code: 0 success, 2 invalid input, 1 any other failure.
+// the process exit code (0 success, 1 any other failure), or -1 when not chosen. Invalid input
+// is thrown as InputError and becomes exit 2 in one place, main().
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -55,36 +55,31 @@ Action AddRunCommand(CLI::App& app) {
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
-      const ExperimentSpec e = LoadExperiment(o->file);
-      for (const std::string& w : ModelWarnings(LoadModel(e.model_file))) {
-        std::cerr << "warning: " << w << "\n";
-      }
-      RunOptions ro;
-      ro.out_dir = o->out;
-      ro.threads = o->threads > 0 ? o->threads
-                                  : std::max(1u, std::thread::hardware_concurrency());
-      std::tie(ro.shard_index, ro.shard_count) = ParseShard(o->shard);
-      ro.progress = !o->quiet;
-      const RunSummary s = RunExperiment(e, ro);
-      std::cout << fmt::format(
-          "run '{}': {} cases in this shard, {} resumed from disk, {} run ({} failed), {} "
-          "simulations, {:.2f} s on {} threads\n",
-          e.name, s.cases_total, s.cases_skipped, s.cases_run, s.cases_failed, s.simulations,
-          s.wall_seconds, ro.threads);
-      if (ro.shard_count == 1) {
-        ReportOptions rep;
-        rep.plots = !o->no_plots;
-        PrintReport(WriteReport(o->out, rep), o->out);
-      } else {
-        std::cout << "shard done; combine the shards with: tiplab merge --out DIR SHARD_DIRS...\n";
-      }
-      return 0;
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
+    if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
+    const ExperimentSpec e = LoadExperiment(o->file);
+    for (const std::string& w : ModelWarnings(LoadModel(e.model_file))) {
+      std::cerr << "warning: " << w << "\n";
     }
+    RunOptions ro;
+    ro.out_dir = o->out;
+    ro.threads = o->threads > 0 ? o->threads
+                                : std::max(1u, std::thread::hardware_concurrency());
+    std::tie(ro.shard_index, ro.shard_count) = ParseShard(o->shard);
+    ro.progress = !o->quiet;
+    const RunSummary s = RunExperiment(e, ro);
+    std::cout << fmt::format(
+        "run '{}': {} cases in this shard, {} resumed from disk, {} run ({} failed), {} "
+        "simulations, {:.2f} s on {} threads\n",
+        e.name, s.cases_total, s.cases_skipped, s.cases_run, s.cases_failed, s.simulations,
+        s.wall_seconds, ro.threads);
+    if (ro.shard_count == 1) {
+      ReportOptions rep;
+      rep.plots = !o->no_plots;
+      PrintReport(WriteReport(o->out, rep), o->out);
+    } else {
+      std::cout << "shard done; combine the shards with: tiplab merge --out DIR SHARD_DIRS...\n";
+    }
+    return 0;
   };
 }
 
@@ -98,15 +93,10 @@ Action AddMergeCommand(CLI::App& app) {
   cmd->add_flag("--no-plots", *no_plots, "skip the matplotlib plots");
   return [cmd, dirs, out, no_plots]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      ReportOptions rep;
-      rep.plots = !*no_plots;
-      PrintReport(MergeResults(*dirs, *out, rep), *out);
-      return 0;
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+    ReportOptions rep;
+    rep.plots = !*no_plots;
+    PrintReport(MergeResults(*dirs, *out, rep), *out);
+    return 0;
   };
 }
 
@@ -118,15 +108,10 @@ Action AddReportCommand(CLI::App& app) {
   cmd->add_flag("--no-plots", *no_plots, "skip the matplotlib plots");
   return [cmd, dir, no_plots]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      ReportOptions rep;
-      rep.plots = !*no_plots;
-      PrintReport(WriteReport(*dir, rep), *dir);
-      return 0;
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+    ReportOptions rep;
+    rep.plots = !*no_plots;
+    PrintReport(WriteReport(*dir, rep), *dir);
+    return 0;
   };
 }
 

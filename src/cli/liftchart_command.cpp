@@ -113,87 +113,82 @@ Action AddLiftChartCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      if (o->out.empty())
-        throw InputError("--out: an output folder is required (got an empty path)");
-      if (cmd->count("--radii")) CheckAxis("--radii", o->radii, true);
-      if (cmd->count("--heights")) CheckAxis("--heights", o->heights, false);
-      const ExcavatorModel model =
-          o->ground.empty() ? LoadModel(o->model) : WithGround(o->model, o->ground);
-      LiftChartOptions opts;
-      opts.with_bucket = o->with_bucket;
-      LiftChartGrid grid = DefaultLiftChartGrid(LiftChartCalculator(model, opts));
-      if (cmd->count("--radii")) grid.radii = o->radii;
-      if (cmd->count("--heights")) grid.heights = o->heights;
-      if (grid.radii.empty() || grid.heights.empty()) {
-        throw InputError("the lift-chart grid is empty (give --radii and --heights)");
+    if (o->out.empty())
+      throw InputError("--out: an output folder is required (got an empty path)");
+    if (cmd->count("--radii")) CheckAxis("--radii", o->radii, true);
+    if (cmd->count("--heights")) CheckAxis("--heights", o->heights, false);
+    const ExcavatorModel model =
+        o->ground.empty() ? LoadModel(o->model) : WithGround(o->model, o->ground);
+    LiftChartOptions opts;
+    opts.with_bucket = o->with_bucket;
+    LiftChartGrid grid = DefaultLiftChartGrid(LiftChartCalculator(model, opts));
+    if (cmd->count("--radii")) grid.radii = o->radii;
+    if (cmd->count("--heights")) grid.heights = o->heights;
+    if (grid.radii.empty() || grid.heights.empty()) {
+      throw InputError("the lift-chart grid is empty (give --radii and --heights)");
+    }
+    // Only a folder this command made (or a new/empty one) is written into.
+    if (fs::exists(o->out) && !fs::is_directory(o->out)) {
+      throw InputError(fmt::format("--out {}: exists and is not a folder", o->out));
+    }
+    if (fs::exists(o->out) && !fs::is_empty(o->out) && !fs::exists(o->out + "/liftchart.json")) {
+      throw InputError(fmt::format(
+          "--out {}: the folder holds files of another command; choose a new folder", o->out));
+    }
+    fs::create_directories(o->out);
+    const LiftChart chart = ComputeLiftChart(model, grid, opts);
+    const std::string model_text = ReadWholeFile(o->model);
+    WriteFileAtomically(o->out + "/model.yaml", model_text);
+    WriteFileAtomically(o->out + "/liftchart.csv", LiftChartCsv(chart));
+    WriteFileAtomically(o->out + "/liftchart.md", LiftChartMarkdown(chart));
+    WriteFileAtomically(o->out + "/liftchart.tex", LiftChartTex(chart));
+    nlohmann::ordered_json meta;
+    meta["command"] = "liftchart";
+    meta["model"] = model.name;
+    meta["model_hash"] = HashText(model_text);
+    meta["ground"] = o->ground.empty() ? "the model's" : o->ground;
+    meta["with_bucket"] = opts.with_bucket;
+    meta["gravity"] = opts.gravity;
+    meta["tipping_fraction"] = opts.tipping_fraction;
+    meta["hydraulic_fraction"] = opts.hydraulic_fraction;
+    meta["radii"] = grid.radii;
+    meta["heights"] = grid.heights;
+    meta["git_revision"] = GitRevision();
+    WriteFileAtomically(o->out + "/liftchart.json", meta.dump(2) + "\n");
+    std::cout << LiftChartMarkdown(chart);
+    if (o->plots && fs::exists("/usr/bin/python3")) {
+      const std::string script = std::string(SourceDir()) + "/tools/plot_liftchart.py";
+      const std::string call = "/usr/bin/python3 '" + script + "' '" + o->out +
+                               "/liftchart.csv' '" + o->out + "/liftchart.png' > '" + o->out +
+                               "/plot.log' 2>&1";
+      if (!fs::exists(script) || std::system(call.c_str()) != 0) {
+        std::cerr << "warning: plotting failed (see " << o->out << "/plot.log)\n";
       }
-      // Only a folder this command made (or a new/empty one) is written into.
-      if (fs::exists(o->out) && !fs::is_directory(o->out)) {
-        throw InputError(fmt::format("--out {}: exists and is not a folder", o->out));
+    }
+    std::cout << "wrote " << o->out << "/liftchart.{csv,md,tex,json}\n";
+    if (o->verify) {
+      LiftVerificationOptions vo;
+      vo.duration = o->verify_duration;
+      std::vector<LiftVerification> checks;
+      for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(model, grid, [] {
+             LiftChartOptions b;
+             b.with_bucket = true;
+             return b;
+           }()))) {
+        checks.push_back(VerifyTippingLoad(model, p.radius, p.height, p.direction, vo));
+        const LiftVerification& v = checks.back();
+        std::cout << fmt::format(
+            "verified over the {} at ({:.3f} m, {:.3f} m): static {:.1f} N, "
+            "simulated {:.1f} N ({:+.2f} %), {:.1f} s wall\n",
+            LiftDirectionName(p.direction), p.radius, p.height, v.static_result.tipping_load,
+            v.simulated_load, 100 * v.relative_difference, v.wall_seconds);
       }
-      if (fs::exists(o->out) && !fs::is_empty(o->out) && !fs::exists(o->out + "/liftchart.json")) {
-        throw InputError(fmt::format(
-            "--out {}: the folder holds files of another command; choose a new folder", o->out));
-      }
-      fs::create_directories(o->out);
-      const LiftChart chart = ComputeLiftChart(model, grid, opts);
-      const std::string model_text = ReadWholeFile(o->model);
-      WriteFileAtomically(o->out + "/model.yaml", model_text);
-      WriteFileAtomically(o->out + "/liftchart.csv", LiftChartCsv(chart));
-      WriteFileAtomically(o->out + "/liftchart.md", LiftChartMarkdown(chart));
-      WriteFileAtomically(o->out + "/liftchart.tex", LiftChartTex(chart));
-      nlohmann::ordered_json meta;
-      meta["command"] = "liftchart";
-      meta["model"] = model.name;
-      meta["model_hash"] = HashText(model_text);
-      meta["ground"] = o->ground.empty() ? "the model's" : o->ground;
-      meta["with_bucket"] = opts.with_bucket;
-      meta["gravity"] = opts.gravity;
-      meta["tipping_fraction"] = opts.tipping_fraction;
-      meta["hydraulic_fraction"] = opts.hydraulic_fraction;
-      meta["radii"] = grid.radii;
-      meta["heights"] = grid.heights;
-      meta["git_revision"] = GitRevision();
-      WriteFileAtomically(o->out + "/liftchart.json", meta.dump(2) + "\n");
-      std::cout << LiftChartMarkdown(chart);
-      if (o->plots && fs::exists("/usr/bin/python3")) {
-        const std::string script = std::string(SourceDir()) + "/tools/plot_liftchart.py";
-        const std::string call = "/usr/bin/python3 '" + script + "' '" + o->out +
-                                 "/liftchart.csv' '" + o->out + "/liftchart.png' > '" + o->out +
-                                 "/plot.log' 2>&1";
-        if (!fs::exists(script) || std::system(call.c_str()) != 0) {
-          std::cerr << "warning: plotting failed (see " << o->out << "/plot.log)\n";
-        }
-      }
-      std::cout << "wrote " << o->out << "/liftchart.{csv,md,tex,json}\n";
-      if (o->verify) {
-        LiftVerificationOptions vo;
-        vo.duration = o->verify_duration;
-        std::vector<LiftVerification> checks;
-        for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(model, grid, [] {
-               LiftChartOptions b;
-               b.with_bucket = true;
-               return b;
-             }()))) {
-          checks.push_back(VerifyTippingLoad(model, p.radius, p.height, p.direction, vo));
-          const LiftVerification& v = checks.back();
-          std::cout << fmt::format(
-              "verified over the {} at ({:.3f} m, {:.3f} m): static {:.1f} N, "
-              "simulated {:.1f} N ({:+.2f} %), {:.1f} s wall\n",
-              LiftDirectionName(p.direction), p.radius, p.height, v.static_result.tipping_load,
-              v.simulated_load, 100 * v.relative_difference, v.wall_seconds);
-        }
-        WriteFileAtomically(o->out + "/verification.csv", LiftVerificationCsv(checks));
-        const std::string md = LiftVerificationMarkdown(
-            model.name, o->ground.empty() ? "the model's ground" : "ground " + o->ground, checks,
-            vo);
-        WriteFileAtomically(o->out + "/verification.md", md);
-        std::cout << md;
-      }
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
+      WriteFileAtomically(o->out + "/verification.csv", LiftVerificationCsv(checks));
+      const std::string md = LiftVerificationMarkdown(
+          model.name, o->ground.empty() ? "the model's ground" : "ground " + o->ground, checks,
+          vo);
+      WriteFileAtomically(o->out + "/verification.md", md);
+      std::cout << md;
     }
     return 0;
   };

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "common/input_error.h"
 
 int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails a write with EFBIG, which every writer checks and
@@ -36,6 +37,11 @@ int main(int argc, char** argv) {
       const int rc = act();
       if (rc >= 0) return rc;
     }
+  } catch (const tiplab::InputError& e) {
+    // The one place invalid input becomes exit 2 (commands.h): the message names file, line and
+    // key, or the option.
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -31,16 +31,11 @@ Action AddSimulateCommand(CLI::App& app) {
     ExcavatorModel model;
     Scenario scenario;
     std::string model_text, scenario_text;
-    try {
-      if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
-      model = LoadModel(o->model);
-      scenario = LoadScenarioFile(o->scenario, model);
-      model_text = ReadWholeFile(o->model);
-      scenario_text = ReadWholeFile(o->scenario);
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+    if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
+    model = LoadModel(o->model);
+    scenario = LoadScenarioFile(o->scenario, model);
+    model_text = ReadWholeFile(o->model);
+    scenario_text = ReadWholeFile(o->scenario);
     for (const std::string& w : ModelWarnings(model)) std::cerr << "warning: " << w << "\n";
     // The folder's identity: the content of every input (time series included).
     std::string identity = "model\n" + model_text + "\nscenario\n" + scenario_text;
@@ -51,12 +46,7 @@ Action AddSimulateCommand(CLI::App& app) {
     marker["hash"] = hash;
     marker["model_file"] = o->model;
     marker["scenario_file"] = o->scenario;
-    try {
-      ClaimFolder(o->out, "simulation.json", hash, marker.dump(2) + "\n", "simulate");
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+    ClaimFolder(o->out, "simulation.json", hash, marker.dump(2) + "\n", "simulate");
     const std::string csv_path = o->out + "/truth.csv";
     std::unique_ptr<ExcavatorSystem> sys;
     SimulationResult res;
@@ -86,9 +76,8 @@ Action AddSimulateCommand(CLI::App& app) {
           control);
       if (write_error.empty()) csv.close();
       if (write_error.empty()) std::filesystem::rename(csv_path + ".part", csv_path);
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
+    } catch (const InputError&) {
+      throw;  // invalid input found while building the system: main reports it, exit 2
     } catch (const std::exception& e) {
       write_error = e.what();
     }

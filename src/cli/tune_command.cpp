@@ -36,27 +36,22 @@ Action AddTuneCommand(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "simulation threads (default: all cores)");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      // Without the tuned file: tuning starts from the experiment's own parameters.
-      const ExperimentSpec e = LoadExperiment(o->file, false);
-      TuneOptions opt;
-      opt.out_dir = o->out;
-      opt.threads = DefaultThreads(o->threads);
-      const TuneResult r = TuneExperiment(e, opt);
-      for (std::size_t i = 0; i < r.tuned.size(); ++i) {
-        std::cout << fmt::format("{}: objective on train {:.6g} -> {:.6g}\n", r.tuned[i].label,
-                                 r.objective_start[i], r.objective_end[i]);
-      }
-      std::cout << fmt::format(
-          "tune: {} train cases, {} ground truths simulated in {:.1f} s, {} parameter sets "
-          "scored, {:.1f} s in all -> {}/tuned_parameters.yaml\n",
-          r.cases, r.truth_keys.size(), r.simulation_seconds, r.evaluations, r.wall_seconds,
-          o->out);
-      return 0;
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
+    // Without the tuned file: tuning starts from the experiment's own parameters.
+    const ExperimentSpec e = LoadExperiment(o->file, false);
+    TuneOptions opt;
+    opt.out_dir = o->out;
+    opt.threads = DefaultThreads(o->threads);
+    const TuneResult r = TuneExperiment(e, opt);
+    for (std::size_t i = 0; i < r.tuned.size(); ++i) {
+      std::cout << fmt::format("{}: objective on train {:.6g} -> {:.6g}\n", r.tuned[i].label,
+                               r.objective_start[i], r.objective_end[i]);
     }
+    std::cout << fmt::format(
+        "tune: {} train cases, {} ground truths simulated in {:.1f} s, {} parameter sets "
+        "scored, {:.1f} s in all -> {}/tuned_parameters.yaml\n",
+        r.cases, r.truth_keys.size(), r.simulation_seconds, r.evaluations, r.wall_seconds,
+        o->out);
+    return 0;
   };
 }
 
@@ -76,19 +71,14 @@ Action AddTradeoffCommand(CLI::App& app) {
   cmd->add_option("--thresholds", o->thresholds, "normalised-margin thresholds");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      const ExperimentSpec e = LoadExperiment(o->file);
-      const auto cases = PrepareCases(e, DefaultThreads(o->threads));
-      const auto points = WarningTradeoff(cases, o->thresholds);
-      std::filesystem::create_directories(o->out);
-      WriteFileAtomically(o->out + "/tradeoff.csv", TradeoffCsv(points));
-      WriteFileAtomically(o->out + "/tradeoff.md", TradeoffMarkdown(points));
-      std::cout << TradeoffMarkdown(points);
-      return 0;
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+    const ExperimentSpec e = LoadExperiment(o->file);
+    const auto cases = PrepareCases(e, DefaultThreads(o->threads));
+    const auto points = WarningTradeoff(cases, o->thresholds);
+    std::filesystem::create_directories(o->out);
+    WriteFileAtomically(o->out + "/tradeoff.csv", TradeoffCsv(points));
+    WriteFileAtomically(o->out + "/tradeoff.md", TradeoffMarkdown(points));
+    std::cout << TradeoffMarkdown(points);
+    return 0;
   };
 }
 

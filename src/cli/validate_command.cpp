@@ -81,12 +81,7 @@ Action AddIntegrators(CLI::App* cmd) {
   return [sub, args]() -> int {
     if (!sub->parsed()) return -1;
     ExcavatorModel model;
-    try {
-      model = LoadModel(args->model);
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
-    }
+    model = LoadModel(args->model);
     validation::IntegratorCheckOptions options = args->options;
     options.drives.clear();
     for (const std::string& d : args->drives) {
