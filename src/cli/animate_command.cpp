@@ -15,6 +15,7 @@
 #include "common/build_info.h"
 #include "common/csv_table.h"
 #include "common/input_error.h"
+#include "experiments/case_file.h"
 #include "experiments/output_files.h"
 #include "model/model_loader.h"
 
@@ -45,18 +46,12 @@ Inputs FindInputs(const std::string& dir, int case_id) {
   }
   const std::string name = fmt::format("case_{:06d}", case_id);
   const std::string case_file = dir + "/cases/" + name + ".json";
-  std::ifstream f(case_file);
-  if (!f) throw InputError(fmt::format("--case {}: {} does not exist", case_id, case_file));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const std::exception& e) {
-    throw InputError(fmt::format("{}: not JSON: {}", case_file, e.what()));
+  if (!fs::exists(case_file)) {
+    throw InputError(fmt::format("--case {}: {} does not exist", case_id, case_file));
   }
-  if (!j.is_object() || !j.contains("truth") || !j["truth"].is_string()) {
-    throw InputError(fmt::format("{}: truth: missing or not a string", case_file));
-  }
-  in.truth = dir + "/truth/" + j["truth"].get<std::string>() + ".csv";
+  const CaseResult c = ReadCaseFile(
+      case_file, ReadExperimentJson(dir + "/experiment.json")["cases"].get<std::size_t>());
+  in.truth = dir + "/truth/" + c.truth + ".csv";
   if (!fs::exists(in.truth)) {
     throw InputError(
         fmt::format("{}: not kept (run the experiment with outputs.truth_series: true)", in.truth));
@@ -64,9 +59,7 @@ Inputs FindInputs(const std::string& dir, int case_id) {
   const std::string series = dir + "/series/" + name + ".csv";
   if (fs::exists(series)) in.series = series;
   in.title = fmt::format("{} case {}", fs::path(dir).filename().string(), case_id);
-  if (j.contains("scenario") && j["scenario"].is_string()) {
-    in.title += " (" + j["scenario"].get<std::string>() + ")";
-  }
+  in.title += " (" + c.scenario + ")";
   return in;
 }
 
@@ -94,83 +87,78 @@ Action AddAnimateCommand(CLI::App& app) {
       ->check(CLI::Range(0.01, 100.0));
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
-    try {
-      const std::string ext = fs::path(o->out).extension().string();
-      if (ext != ".gif" && ext != ".mp4" && ext != ".png") {
-        throw InputError(fmt::format("--out {}: the file must end in .gif, .mp4 or .png", o->out));
+    const std::string ext = fs::path(o->out).extension().string();
+    if (ext != ".gif" && ext != ".mp4" && ext != ".png") {
+      throw InputError(fmt::format("--out {}: the file must end in .gif, .mp4 or .png", o->out));
+    }
+    if (ext == ".png" && o->frames.empty()) {
+      throw InputError("--out FILE.png writes frames only: give --frames T...");
+    }
+    const Inputs in = FindInputs(o->dir, o->case_id);
+    const ExcavatorModel model = LoadModel(in.model);
+    const ExcavatorKinematics kin(model);
+    const CsvTable truth = CsvTable::Read(in.truth, true);
+    if (truth.rows() < 2) throw InputError(fmt::format("{}: fewer than two records", in.truth));
+    const std::vector<double> t = truth.column("t");
+    for (double f : o->frames) {
+      if (!(f >= t.front() && f <= t.back())) {
+        throw InputError(
+            fmt::format("--frames {}: outside the record ({} .. {} s)", f, t.front(), t.back()));
       }
-      if (ext == ".png" && o->frames.empty()) {
-        throw InputError("--out FILE.png writes frames only: give --frames T...");
-      }
-      const Inputs in = FindInputs(o->dir, o->case_id);
-      const ExcavatorModel model = LoadModel(in.model);
-      const ExcavatorKinematics kin(model);
-      const CsvTable truth = CsvTable::Read(in.truth, true);
-      if (truth.rows() < 2) throw InputError(fmt::format("{}: fewer than two records", in.truth));
-      const std::vector<double> t = truth.column("t");
-      for (double f : o->frames) {
-        if (!(f >= t.front() && f <= t.back())) {
-          throw InputError(
-              fmt::format("--frames {}: outside the record ({} .. {} s)", f, t.front(), t.back()));
-        }
-      }
+    }
 
-      // Poses, one row per record, in U.
-      std::string csv = "t";
-      for (int k = 0; k < kNumPosePoints; ++k) {
-        const char* n = PosePointName(static_cast<PosePoint>(k));
-        csv += fmt::format(",{0}_x,{0}_y,{0}_z", n);
-      }
-      csv += ",cop_u_x,cop_u_y,first_loaded_row,last_loaded_row,pitch,roll\n";
-      const std::vector<double> qb = truth.column("q_boom"), qa = truth.column("q_arm"),
-                                qk = truth.column("q_bucket"), sw = truth.column("swing");
-      const std::vector<double> cx = truth.column("cop_u_x"), cy = truth.column("cop_u_y");
-      const std::vector<double> r0 = truth.column("first_loaded_row"),
-                                r1 = truth.column("last_loaded_row");
-      const std::vector<double> pitch = truth.column("pitch"), roll = truth.column("roll");
-      for (std::size_t i = 0; i < truth.rows(); ++i) {
-        const MachinePose pose = CalcMachinePose(kin, Eigen::Vector3d(qb[i], qa[i], qk[i]), sw[i]);
-        csv += fmt::format("{:.6f}", t[i]);
-        for (const Eigen::Vector3d& p : pose.p_U)
-          csv += fmt::format(",{:.6g},{:.6g},{:.6g}", p.x(), p.y(), p.z());
-        csv += fmt::format(",{:.6g},{:.6g},{},{},{:.6g},{:.6g}\n", cx[i], cy[i], r0[i], r1[i],
-                           pitch[i], roll[i]);
-      }
-      const fs::path out(o->out);
-      if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
-      const std::string stem = (out.parent_path() / out.stem()).string();
-      WriteFileAtomically(stem + ".poses.csv", csv);
-      const Undercarriage& uc = model.undercarriage;
-      nlohmann::ordered_json meta;
-      meta["title"] = in.title;
-      meta["model"] = model.name;
-      meta["track_length"] = uc.track_length;
-      meta["shoe_width"] = uc.shoe_width;
-      meta["gauge"] = uc.gauge;
-      meta["rows"] = uc.contact_points_along;
-      meta["series"] = in.series;
-      meta["truth"] = in.truth;
-      meta["git_revision"] = GitRevision();
-      WriteFileAtomically(stem + ".poses.json", meta.dump(2) + "\n");
+    // Poses, one row per record, in U.
+    std::string csv = "t";
+    for (int k = 0; k < kNumPosePoints; ++k) {
+      const char* n = PosePointName(static_cast<PosePoint>(k));
+      csv += fmt::format(",{0}_x,{0}_y,{0}_z", n);
+    }
+    csv += ",cop_u_x,cop_u_y,first_loaded_row,last_loaded_row,pitch,roll\n";
+    const std::vector<double> qb = truth.column("q_boom"), qa = truth.column("q_arm"),
+                              qk = truth.column("q_bucket"), sw = truth.column("swing");
+    const std::vector<double> cx = truth.column("cop_u_x"), cy = truth.column("cop_u_y");
+    const std::vector<double> r0 = truth.column("first_loaded_row"),
+                              r1 = truth.column("last_loaded_row");
+    const std::vector<double> pitch = truth.column("pitch"), roll = truth.column("roll");
+    for (std::size_t i = 0; i < truth.rows(); ++i) {
+      const MachinePose pose = CalcMachinePose(kin, Eigen::Vector3d(qb[i], qa[i], qk[i]), sw[i]);
+      csv += fmt::format("{:.6f}", t[i]);
+      for (const Eigen::Vector3d& p : pose.p_U)
+        csv += fmt::format(",{:.6g},{:.6g},{:.6g}", p.x(), p.y(), p.z());
+      csv += fmt::format(",{:.6g},{:.6g},{},{},{:.6g},{:.6g}\n", cx[i], cy[i], r0[i], r1[i],
+                         pitch[i], roll[i]);
+    }
+    const fs::path out(o->out);
+    if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+    const std::string stem = (out.parent_path() / out.stem()).string();
+    WriteFileAtomically(stem + ".poses.csv", csv);
+    const Undercarriage& uc = model.undercarriage;
+    nlohmann::ordered_json meta;
+    meta["title"] = in.title;
+    meta["model"] = model.name;
+    meta["track_length"] = uc.track_length;
+    meta["shoe_width"] = uc.shoe_width;
+    meta["gauge"] = uc.gauge;
+    meta["rows"] = uc.contact_points_along;
+    meta["series"] = in.series;
+    meta["truth"] = in.truth;
+    meta["git_revision"] = GitRevision();
+    WriteFileAtomically(stem + ".poses.json", meta.dump(2) + "\n");
 
-      const std::string script = std::string(SourceDir()) + "/tools/animate.py";
-      if (!fs::exists("/usr/bin/python3") || !fs::exists(script)) {
-        throw std::runtime_error("animate needs /usr/bin/python3 with matplotlib and " + script);
-      }
-      std::string call = fmt::format(
-          "/usr/bin/python3 '{}' '{}.poses.csv' '{}.poses.json' '{}' --fps {} --speed {}", script,
-          stem, stem, o->out, o->fps, o->speed);
-      if (!o->frames.empty()) {
-        call += " --frames";
-        for (double f : o->frames) call += fmt::format(" {}", f);
-      }
-      if (std::system(call.c_str()) != 0) {
-        std::cerr << "error: drawing failed (command: " << call << ")\n";
-        return 1;
-      }
-    } catch (const InputError& e) {
-      std::cerr << "error: " << e.what() << "\n";
-      return 2;
+    const std::string script = std::string(SourceDir()) + "/tools/animate.py";
+    if (!fs::exists("/usr/bin/python3") || !fs::exists(script)) {
+      throw std::runtime_error("animate needs /usr/bin/python3 with matplotlib and " + script);
+    }
+    std::string call = fmt::format(
+        "/usr/bin/python3 '{}' '{}.poses.csv' '{}.poses.json' '{}' --fps {} --speed {}", script,
+        stem, stem, o->out, o->fps, o->speed);
+    if (!o->frames.empty()) {
+      call += " --frames";
+      for (double f : o->frames) call += fmt::format(" {}", f);
+    }
+    if (std::system(call.c_str()) != 0) {
+      std::cerr << "error: drawing failed (command: " << call << ")\n";
+      return 1;
     }
     return 0;
   };

@@ -12,6 +12,15 @@ std::string CsvField(const std::string& s) {
   return out + "\"";
 }
 
+std::string CsvQuoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 std::string TexEscape(const std::string& s) {
   std::string out;
   for (char c : s) {

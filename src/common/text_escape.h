@@ -7,6 +7,9 @@ namespace tiplab {
 
 // One CSV field (RFC 4180): quoted when it holds a comma, a quote, a CR or an LF; quotes doubled.
 std::string CsvField(const std::string& s);
+// The same, always quoted (the tables' text columns are quoted whatever they hold, so that a
+// spreadsheet never reads a scenario named "1e3" as a number).
+std::string CsvQuoted(const std::string& s);
 // LaTeX text mode: every special character (\ { } $ & % # _ ^ ~) made literal.
 std::string TexEscape(const std::string& s);
 // A Markdown table cell: '|' escaped, line breaks as spaces.

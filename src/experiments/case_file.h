@@ -1,12 +1,14 @@
 // Reading back the JSON files of a results folder (experiment.json, cases/case_NNNNNN.json):
-// every key the report reads is checked for presence and type, so that a truncated, hand-edited
-// or stray file is an InputError naming the file and the key, never a crash or a wrong count.
-// A key added to the case files and read by the report gets its line in case_file.cpp.
+// every key is checked for presence and type, so that a truncated, hand-edited or stray file is
+// an InputError naming the file and the key, never a crash or a wrong count. The case schema
+// itself is case_result.h.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <string>
+
+#include "experiments/case_result.h"
 
 namespace tiplab {
 
@@ -14,9 +16,8 @@ namespace tiplab {
 nlohmann::ordered_json ReadExperimentJson(const std::string& path);
 
 // One case file. `expected_cases` bounds its index; the file name must be the index's
-// (case_000042.json holds index 42). Numbers written as null (NaN in the writer) come back
-// as NaN.
-nlohmann::ordered_json ReadCaseFile(const std::string& path, std::size_t expected_cases);
+// (case_000042.json holds index 42).
+CaseResult ReadCaseFile(const std::string& path, std::size_t expected_cases);
 
 // Parses a JSON file; InputError naming it if it cannot be read or parsed.
 nlohmann::ordered_json ReadJsonFile(const std::string& path);

@@ -5,8 +5,6 @@
 // cog, zmp, sczmp and kalman_zmp; a claim whose inputs are absent is marked "not testable here".
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -14,6 +12,6 @@
 
 namespace tiplab {
 
-std::string PaperClaims(const SummaryTable& table, const std::vector<nlohmann::ordered_json>& cases);
+std::string PaperClaims(const SummaryTable& table, const std::vector<CaseResult>& cases);
 
 }  // namespace tiplab

@@ -13,6 +13,7 @@
 
 #include "common/build_info.h"
 #include "common/input_error.h"
+#include "common/text_escape.h"
 #include "experiments/case_file.h"
 #include "experiments/claims.h"
 #include "experiments/output_files.h"
@@ -25,7 +26,7 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 // The case files of a folder in case order, each validated (case_file.h).
-std::vector<Json> ReadCases(const std::string& dir, std::size_t expected_cases) {
+std::vector<CaseResult> ReadCases(const std::string& dir, std::size_t expected_cases) {
   std::vector<std::string> names;
   if (fs::exists(dir + "/cases")) {
     for (const auto& entry : fs::directory_iterator(dir + "/cases")) {
@@ -34,49 +35,41 @@ std::vector<Json> ReadCases(const std::string& dir, std::size_t expected_cases) 
     }
   }
   std::sort(names.begin(), names.end());  // zero-padded indices: name order is case order
-  std::vector<Json> out;
+  std::vector<CaseResult> out;
   for (const auto& n : names) out.push_back(ReadCaseFile(dir + "/cases/" + n, expected_cases));
   return out;
 }
 
 std::string Num(double v) { return fmt::format("{:.9g}", v); }
 
-// A truth event's time from a case file [s]; -1 never.
-double CaseEvent(const Json& c, const char* name) { return c["events"][name].get<double>(); }
-
-std::string MetricsCsv(const std::vector<Json>& cases) {
+std::string MetricsCsv(const std::vector<CaseResult>& cases) {
   std::string csv =
       "case,scenario,point,seed_index,estimator,status,samples,invalid,rmse_x,max_abs_x,p95_x,"
       "bias_x,lag_x,jitter_x,rmse_y,max_abs_y,p95_y,bias_y,lag_y,jitter_y,margin_rmse,"
       "edge_samples,edge_beyond,event,event_time,episodes,startup_warnings,first_warning,"
       "warning_onset,lead_time,missed,false_alarms,edge_loading_time,no_return_time,"
       "tipover_time\n";
-  for (const Json& c : cases) {
-    const std::string head = fmt::format("{},\"{}\",\"{}\",{}", c["index"].get<long>(),
-                                         c["scenario"].get<std::string>(),
-                                         c["point"].get<std::string>(), c["seed_index"].get<int>());
-    const std::string truth_events =
-        fmt::format("{},{},{}", Num(CaseEvent(c, "edge_loading")), Num(CaseEvent(c, "no_return")),
-                    Num(c["tipover_time"].get<double>()));
-    if (!c["simulation_ok"].get<bool>()) {
+  for (const CaseResult& c : cases) {
+    const std::string head = fmt::format("{},{},{},{}", c.index, CsvQuoted(c.scenario),
+                                         CsvQuoted(c.point), c.seed_index);
+    const std::string truth_events = fmt::format(
+        "{},{},{}", Num(c.events.edge_loading), Num(c.events.no_return), Num(c.tipover_time));
+    if (!c.simulation_ok) {
       csv += head + ",,failed" + std::string(27, ',') + truth_events + "\n";
       continue;
     }
-    for (const Json& e : c["estimators"]) {
-      const auto ax = [&](const char* a) {
-        const Json& x = e[a];
-        return fmt::format("{},{},{},{},{},{}", Num(x["rmse"]), Num(x["max_abs"]), Num(x["p95"]),
-                           Num(x["bias"]), Num(x["lag"]), Num(x["jitter"]));
+    for (const EstimatorMetrics& e : c.estimators) {
+      const auto ax = [](const AxisMetrics& x) {
+        return fmt::format("{},{},{},{},{},{}", Num(x.rmse), Num(x.max_abs), Num(x.p95),
+                           Num(x.bias), Num(x.lag), Num(x.jitter));
       };
+      const WarningScore& w = e.warnings;
       csv += fmt::format("{},{},ok,{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", head,
-                         e["label"].get<std::string>(), e["samples"].get<int>(),
-                         e["invalid"].get<int>(), ax("x"), ax("y"), Num(e["margin_rmse"]),
-                         e["edge_samples"].get<int>(), e["edge_beyond"].get<int>(),
-                         int(e["event"].get<bool>()), Num(e["event_time"]),
-                         e["episodes"].get<int>(), e["startup_warnings"].get<int>(),
-                         Num(e["first_warning"]), Num(e["warning_onset"]), Num(e["lead_time"]),
-                         int(e["missed"].get<bool>()), e["false_alarms"].get<int>(),
-                         truth_events);
+                         CsvField(e.label), e.samples, e.invalid, ax(e.x), ax(e.y),
+                         Num(e.margin_rmse), e.edge_samples, e.edge_beyond, int(e.event),
+                         Num(e.event_time), w.episodes, w.startup_warnings,
+                         Num(w.first_warning), Num(w.warning_onset), Num(w.lead_time),
+                         int(w.missed), w.false_alarms, truth_events);
     }
   }
   return csv;
@@ -89,10 +82,10 @@ ReportSummary WriteReport(const std::string& dir, const ReportOptions& opts) {
   if (dir.empty()) throw InputError(SourceLocation{}, "dir", "must not be empty");
   const Json exp = ReadExperimentJson(dir + "/experiment.json");
   sum.cases_expected = exp["cases"].get<std::size_t>();
-  const std::vector<Json> cases = ReadCases(dir, sum.cases_expected);
+  const std::vector<CaseResult> cases = ReadCases(dir, sum.cases_expected);
   sum.cases_present = cases.size();
-  for (const Json& c : cases) {
-    if (!c["simulation_ok"].get<bool>()) ++sum.cases_failed;
+  for (const CaseResult& c : cases) {
+    if (!c.simulation_ok) ++sum.cases_failed;
   }
   const auto write = [&](const std::string& name, const std::string& text) {
     WriteFileAtomically(dir + "/" + name, text);

@@ -18,10 +18,12 @@
 #include <sstream>
 #include <thread>
 
+#include "common/text_escape.h"
 #include "dynamics/simulate.h"
 #include "estimation/estimator_factory.h"
 #include "estimation/stability_measures.h"
 #include "experiments/case_inputs.h"
+#include "experiments/case_result.h"
 #include "experiments/metrics.h"
 #include "experiments/output_files.h"
 
@@ -112,63 +114,35 @@ class InputsCache {
 
 std::string CaseName(std::size_t index) { return fmt::format("case_{:06d}", index); }
 
-Json MetricsJson(const EstimatorMetrics& m) {
-  const auto axis = [](const AxisMetrics& a) {
-    return Json{{"rmse", a.rmse}, {"max_abs", a.max_abs}, {"p95", a.p95}, {"bias", a.bias},
-                {"lag", a.lag}, {"jitter", a.jitter}};
-  };
-  const WarningScore& w = m.warnings;
-  return Json{{"label", m.label},
-              {"samples", m.samples},
-              {"invalid", m.invalid},
-              {"x", axis(m.x)},
-              {"y", axis(m.y)},
-              {"margin_rmse", m.margin_rmse},
-              {"edge_samples", m.edge_samples},
-              {"edge_beyond", m.edge_beyond},
-              {"event", m.event},
-              {"event_time", m.event_time},
-              {"episodes", w.episodes},
-              {"startup_warnings", w.startup_warnings},
-              {"first_warning", w.first_warning},
-              {"warning_onset", w.warning_onset},
-              {"lead_time", w.lead_time},
-              {"missed", w.missed},
-              {"false_alarms", w.false_alarms}};
-}
-
 // Returns whether the case's simulation succeeded.
 bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,
              TruthCache& cache, InputsCache& inputs) {
   const CaseInputs c = inputs.get(e, CaseOf(e, index));
   const auto truth = cache.get(c.physical_key);
   EnsureTruth(*truth, c, e, out_dir, cache);
-  Json j;
-  j["index"] = index;
-  j["scenario"] = c.scenario.name;
-  j["scenario_index"] = c.id.scenario;
-  j["point"] = c.point_label;
-  j["point_index"] = c.id.point;
+  CaseResult res;
+  res.index = index;
+  res.scenario = c.scenario.name;
+  res.scenario_index = c.id.scenario;
+  res.point = c.point_label;
+  res.point_index = c.id.point;
   {
     const SweepPoint sp = e.points.at(static_cast<std::size_t>(c.id.point));
     const Condition& cond = e.conditions[static_cast<std::size_t>(sp.condition)];
-    Json axes = Json::object();
-    for (const auto& [axis, value] : cond.values) axes[axis] = value;
-    j["condition_index"] = sp.condition;
-    j["condition"] = cond.label;
-    j["condition_axes"] = axes;
-    j["sweep_index"] = sp.sweep_index;
+    res.condition_index = sp.condition;
+    res.condition = cond.label;
+    res.condition_axes = cond.values;
+    res.sweep_index = sp.sweep_index;
   }
-  j["seed_index"] = c.id.seed;
-  j["seed"] = std::to_string(c.seed);
-  j["truth"] = HashText(c.physical_key);
-  j["simulation_ok"] = truth->ok;
-  j["simulation_failure"] = truth->failure;
-  j["tipover_time"] = truth->tipover_time;
-  j["events"] = TipEventsJson(truth->events);
-  j["metrics_event"] = TipEventNames()[static_cast<std::size_t>(c.metrics.event)];
-  j["truth_records"] = truth->records.size();
-  Json ests = Json::array();
+  res.seed_index = c.id.seed;
+  res.seed = std::to_string(c.seed);
+  res.truth = HashText(c.physical_key);
+  res.simulation_ok = truth->ok;
+  res.simulation_failure = truth->failure;
+  res.tipover_time = truth->tipover_time;
+  res.events = truth->events;
+  res.metrics_event = TipEventNames()[static_cast<std::size_t>(c.metrics.event)];
+  res.truth_records = truth->records.size();
   if (truth->ok && !truth->records.empty()) {
     const ExcavatorKinematics kin(c.estimator_model);
     const std::vector<SensorSample> samples =
@@ -181,15 +155,17 @@ bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
       std::vector<Estimate> out;
       out.reserve(samples.size());
       for (const SensorSample& s : samples) out.push_back(est->update(s));
-      ests.push_back(MetricsJson(
-          EvaluateEstimator(re.label, truth->records, stride, out, c.model, c.metrics,
-                            EventTime(truth->events, c.metrics.event))));
+      res.estimators.push_back(EvaluateEstimator(re.label, truth->records, stride, out, c.model,
+                                               c.metrics,
+                                               EventTime(truth->events, c.metrics.event)));
       all.push_back(std::move(out));
     }
     if (e.time_series) {
       std::string csv = "t,true_x,true_y,true_margin";
       for (const ResolvedEstimator& re : c.estimators) {
-        csv += fmt::format(",{0}_x,{0}_y,{0}_margin,{0}_fasm,{0}_warning,{0}_valid", re.label);
+        for (const char* col : {"_x", "_y", "_margin", "_fasm", "_warning", "_valid"}) {
+          csv += "," + CsvField(re.label + col);
+        }
       }
       csv += "\n";
       for (std::size_t k = 0; k < samples.size(); ++k) {
@@ -208,8 +184,8 @@ bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
       WriteFileAtomically(out_dir + "/series/" + CaseName(index) + ".csv", csv);
     }
   }
-  j["estimators"] = ests;
-  WriteFileAtomically(out_dir + "/cases/" + CaseName(index) + ".json", j.dump(1) + "\n");
+  WriteFileAtomically(out_dir + "/cases/" + CaseName(index) + ".json",
+                      CaseResultJson(res).dump(1) + "\n");
   return truth->ok;
 }
 

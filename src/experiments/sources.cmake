@@ -2,6 +2,8 @@ target_sources(tiplab PRIVATE
   experiments/case_data.cpp
   experiments/case_inputs.cpp
   experiments/case_file.cpp
+  experiments/case_result.cpp
+  experiments/json_fields.cpp
   experiments/claims.cpp
   experiments/experiment.cpp
   experiments/metrics.cpp

@@ -6,8 +6,9 @@
 #include <map>
 #include <tuple>
 
+#include "common/text_escape.h"
+
 namespace tiplab {
-using Json = nlohmann::ordered_json;
 
 namespace {
 
@@ -48,15 +49,6 @@ std::string Plain(const Stat& s, double scale, int digits) {
   if (!std::isfinite(s.ci)) return fmt::format("{:.{}f}", scale * s.mean, digits);
   return fmt::format("{:.{}f} ± {:.{}f}", scale * s.mean, digits, scale * s.ci, digits);
 }
-std::string TexEscape(std::string s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '_' || c == '%' || c == '&' || c == '#') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 double StudentT975(int dof) {
@@ -78,44 +70,43 @@ const SummaryRow* SummaryTable::find(int scenario, int point, const std::string&
   return nullptr;
 }
 
-SummaryTable BuildSummary(const std::vector<Json>& cases) {
+SummaryTable BuildSummary(const std::vector<CaseResult>& cases) {
   std::map<std::tuple<int, int, int>, Acc> groups;  // (scenario, point, estimator order)
   std::map<std::string, int> est_order;
   std::map<std::pair<int, int>, int> failed;
-  for (const Json& c : cases) {
-    const int s = c["scenario_index"].get<int>(), p = c["point_index"].get<int>();
-    if (!c["simulation_ok"].get<bool>()) {
+  for (const CaseResult& c : cases) {
+    const int s = c.scenario_index, p = c.point_index;
+    if (!c.simulation_ok) {
       ++failed[{s, p}];
       continue;
     }
-    for (const Json& e : c["estimators"]) {
-      const std::string label = e["label"].get<std::string>();
-      if (!est_order.count(label)) est_order[label] = static_cast<int>(est_order.size());
-      Acc& a = groups[{s, p, est_order[label]}];
+    for (const EstimatorMetrics& e : c.estimators) {
+      if (!est_order.count(e.label)) est_order[e.label] = static_cast<int>(est_order.size());
+      Acc& a = groups[{s, p, est_order[e.label]}];
       a.row.scenario_index = s, a.row.point_index = p;
-      a.row.scenario = c["scenario"].get<std::string>();
-      a.row.point = c["point"].get<std::string>();
-      a.row.condition = c["condition"].get<std::string>();
-      a.row.condition_index = c["condition_index"].get<int>();
-      a.row.sweep_index = c["sweep_index"].get<int>();
-      a.row.estimator = label;
+      a.row.scenario = c.scenario;
+      a.row.point = c.point;
+      a.row.condition = c.condition;
+      a.row.condition_index = c.condition_index;
+      a.row.sweep_index = c.sweep_index;
+      a.row.estimator = e.label;
       ++a.row.cases;
-      a.rmse_x.push_back(e["x"]["rmse"]), a.p95_x.push_back(e["x"]["p95"]);
-      a.max_x.push_back(e["x"]["max_abs"]), a.bias_x.push_back(e["x"]["bias"]);
-      a.lag_x.push_back(e["x"]["lag"]), a.jitter_x.push_back(e["x"]["jitter"]);
-      a.rmse_y.push_back(e["y"]["rmse"]), a.margin.push_back(e["margin_rmse"]);
-      if (e["event"].get<bool>()) {
+      a.rmse_x.push_back(e.x.rmse), a.p95_x.push_back(e.x.p95);
+      a.max_x.push_back(e.x.max_abs), a.bias_x.push_back(e.x.bias);
+      a.lag_x.push_back(e.x.lag), a.jitter_x.push_back(e.x.jitter);
+      a.rmse_y.push_back(e.y.rmse), a.margin.push_back(e.margin_rmse);
+      if (e.event) {
         ++a.row.events;
-        if (e["missed"].get<bool>()) {
+        if (e.warnings.missed) {
           ++a.row.missed;
         } else {
-          a.lead.push_back(e["lead_time"]);
+          a.lead.push_back(e.warnings.lead_time);
         }
       }
-      a.row.false_alarms += e["false_alarms"].get<int>();
-      a.row.startup_warnings += e["startup_warnings"].get<int>();
-      a.row.edge_samples += e["edge_samples"].get<int>();
-      a.row.edge_beyond += e["edge_beyond"].get<int>();
+      a.row.false_alarms += e.warnings.false_alarms;
+      a.row.startup_warnings += e.warnings.startup_warnings;
+      a.row.edge_samples += e.edge_samples;
+      a.row.edge_beyond += e.edge_beyond;
     }
   }
   SummaryTable t;
@@ -138,8 +129,8 @@ std::string SummaryCsv(const SummaryTable& t) {
       "edge_samples,edge_beyond\n";
   const auto st = [](const Stat& s) { return fmt::format("{:.9g},{:.9g}", s.mean, s.ci); };
   for (const SummaryRow& r : t.rows) {
-    csv += fmt::format("\"{}\",\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                       r.scenario, r.point, r.estimator, r.cases, r.failed, st(r.rmse_x),
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       CsvQuoted(r.scenario), CsvQuoted(r.point), CsvField(r.estimator), r.cases, r.failed, st(r.rmse_x),
                        st(r.p95_x), st(r.max_x), st(r.bias_x), st(r.lag_x), st(r.jitter_x),
                        st(r.rmse_y), st(r.margin_rmse), st(r.lead_time), r.events, r.missed,
                        r.false_alarms, r.startup_warnings, r.edge_samples, r.edge_beyond);
@@ -148,7 +139,7 @@ std::string SummaryCsv(const SummaryTable& t) {
 }
 
 std::string SummaryMarkdown(const SummaryTable& t, const std::string& title,
-                            const std::string& note, const std::vector<Json>& cases) {
+                            const std::string& note, const std::vector<CaseResult>& cases) {
   std::string md = "# " + title + ": estimator accuracy against the true centre of pressure\n\n";
   if (!note.empty()) md += "**" + note + "**\n\n";
   md += "Errors of each estimate against the ground truth's CoP in the undercarriage frame, x "
@@ -169,17 +160,16 @@ std::string SummaryMarkdown(const SummaryTable& t, const std::string& title,
     md += fmt::format(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} / {} | {} | {} / {} | "
         "{} | {} |\n",
-        r.scenario, r.point, r.estimator, r.cases, Mm(r.rmse_x), Mm(r.p95_x), Mm(r.max_x),
+        MarkdownCell(r.scenario), MarkdownCell(r.point), MarkdownCell(r.estimator), r.cases, Mm(r.rmse_x), Mm(r.p95_x), Mm(r.max_x),
         Mm(r.bias_x), Plain(r.lag_x, 1e3, 0), Mm(r.jitter_x), Mm(r.rmse_y),
         Plain(r.margin_rmse, 1.0, 3), r.edge_beyond, r.edge_samples, Plain(r.lead_time, 1.0, 3),
         r.missed, r.events, r.false_alarms, r.startup_warnings);
   }
   std::string failed;
-  for (const Json& c : cases) {
-    if (!c["simulation_ok"].get<bool>()) {
-      failed += fmt::format("- case {} ({}, {}): {}\n", c["index"].get<long>(),
-                            c["scenario"].get<std::string>(), c["point"].get<std::string>(),
-                            c["simulation_failure"].get<std::string>());
+  for (const CaseResult& c : cases) {
+    if (!c.simulation_ok) {
+      failed += fmt::format("- case {} ({}, {}): {}\n", c.index, c.scenario, c.point,
+                            c.simulation_failure);
     }
   }
   if (!failed.empty()) md += "\n## Failed cases\n\n" + failed;

@@ -2,10 +2,10 @@
 // half-width (Student t, n - 1 degrees of freedom).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
+
+#include "experiments/case_result.h"
 
 namespace tiplab {
 
@@ -34,11 +34,11 @@ struct SummaryTable {
   const SummaryRow* find(int scenario, int point, const std::string& estimator) const;
 };
 
-SummaryTable BuildSummary(const std::vector<nlohmann::ordered_json>& cases);
+SummaryTable BuildSummary(const std::vector<CaseResult>& cases);
 std::string SummaryCsv(const SummaryTable& t);
 std::string SummaryMarkdown(const SummaryTable& t, const std::string& title,
                             const std::string& note,
-                            const std::vector<nlohmann::ordered_json>& cases);
+                            const std::vector<CaseResult>& cases);
 std::string SummaryLatex(const SummaryTable& t, const std::string& title);
 // Student t quantile t_{0.975, dof}.
 double StudentT975(int dof);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/text_escape.h"
 #include "estimation/estimator_factory.h"
 #include "experiments/metrics.h"
 #include "experiments/output_files.h"
@@ -120,7 +121,7 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
     }
     ++r.evaluations;
     r.objective_start.push_back(j_cur);
-    log += fmt::format("{},0,start,,{:.9g},1,1\n", es.label, j_cur);
+    log += fmt::format("{},0,start,,{:.9g},1,1\n", CsvField(es.label), j_cur);
     for (int pass = 1; pass <= train.tuning.passes; ++pass) {
       for (const TunableParam& tp : FindEstimator(es.name).tunables) {
         std::string best_value;
@@ -133,7 +134,8 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
           ++r.evaluations;
           const bool better = ok && j < j_best - 1e-12;
           if (better) j_best = j, best_value = v;
-          log += fmt::format("{},{},{},\"{}\",{:.9g},{},{}\n", es.label, pass, tp.path, v,
+          log += fmt::format("{},{},{},{},{:.9g},{},{}\n", CsvField(es.label), pass,
+                             CsvField(tp.path), CsvQuoted(v),
                              ok ? j : NAN, int(ok), int(better));
         }
         if (!best_value.empty()) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "common/text_escape.h"
 #include "experiments/metrics.h"
 
 namespace tiplab {
@@ -59,7 +60,7 @@ std::vector<TradeoffPoint> WarningTradeoff(const std::vector<PreparedCase>& case
 std::string TradeoffCsv(const std::vector<TradeoffPoint>& points) {
   std::string out = "estimator,threshold,false_alarms_per_minute,mean_lead_time,events,missed\n";
   for (const auto& p : points) {
-    out += fmt::format("{},{:.6g},{:.6g},{:.6g},{},{}\n", p.label, p.threshold,
+    out += fmt::format("{},{:.6g},{:.6g},{:.6g},{},{}\n", CsvField(p.label), p.threshold,
                        p.false_alarms_per_minute, p.mean_lead_time, p.events, p.missed);
   }
   return out;
@@ -70,7 +71,8 @@ std::string TradeoffMarkdown(const std::vector<TradeoffPoint>& points) {
       "| estimator | threshold | false alarms / min | mean lead time [s] | missed / events |\n"
       "|---|---|---|---|---|\n";
   for (const auto& p : points) {
-    out += fmt::format("| {} | {:.3g} | {:.3g} | {:.3f} | {} / {} |\n", p.label, p.threshold,
+    out += fmt::format("| {} | {:.3g} | {:.3g} | {:.3f} | {} / {} |\n", MarkdownCell(p.label),
+                       p.threshold,
                        p.false_alarms_per_minute, p.mean_lead_time, p.missed, p.events);
   }
   return out;

@@ -13,6 +13,12 @@ TEST(TextEscape, CsvQuotesOnlyWhenNeeded) {
   EXPECT_EQ(CsvField(""), "");
 }
 
+TEST(TextEscape, CsvQuotedAlwaysQuotes) {
+  EXPECT_EQ(CsvQuoted("plain"), "\"plain\"");
+  EXPECT_EQ(CsvQuoted(""), "\"\"");
+  EXPECT_EQ(CsvQuoted("say \"hi\", then,"), "\"say \"\"hi\"\", then,\"");
+}
+
 TEST(TextEscape, TexEscapesEverySpecialCharacter) {
   EXPECT_EQ(TexEscape("a_b%c&d#e"), "a\\_b\\%c\\&d\\#e");
   EXPECT_EQ(TexEscape("{x}$y$"), "\\{x\\}\\$y\\$");
