@@ -10,3 +10,8 @@ target_compile_definitions(estimator_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJ
 add_executable(ground_truth_benchmark ground_truth_benchmark.cpp)
 target_link_libraries(ground_truth_benchmark PRIVATE tiplab tiplab_warnings)
 target_compile_definitions(ground_truth_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Self-timing experiment: convergence of the contact (rigid ground stiffness, soil sections).
+add_executable(contact_convergence contact_convergence.cpp)
+target_link_libraries(contact_convergence PRIVATE tiplab tiplab_warnings)
+target_compile_definitions(contact_convergence PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

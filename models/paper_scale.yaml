@@ -120,5 +120,5 @@ hydraulics:                # [assumption] reference-data s. 3 values at a scale 
   relief_flow_gain: 1.0e-10  # 1e-4 m^3/s at 10 bar above the setting
 
 ground:                    # [assumption] the lab floor the paper's scale machine stood on
-  type: rigid              # concrete: 10 um static sinkage, damping ratio 0.7 (docs/model.md)
+  type: rigid              # concrete: 1 um static sinkage, damping ratio 0.7 (docs/model.md)
   friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}

@@ -39,6 +39,10 @@ class ContactLaw {
   virtual bool isLinear() const = 0;
   // True when the pressure depends on d_max (plastic soils).
   virtual bool hasMemory() const = 0;
+  // Laws with memory: the slope dp/dd of the elastic (unloading and reloading) branch below
+  // d_max [Pa/m], so that the branch's pressure is pressure(d_max, 0, d_max) - K_u (d_max - d)
+  // and the track leaves its rut at d = d_max - pressure(d_max, 0, d_max) / K_u; 0 otherwise.
+  virtual double unloadingStiffness() const { return 0.0; }
   // Sinkage under a uniform static pressure on virgin ground [m].
   virtual double staticSinkage(double pressure) const = 0;
 };

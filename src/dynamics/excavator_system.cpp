@@ -332,6 +332,11 @@ void ExcavatorSystem::assemble() {
   initial_ = s;
 }
 
+void ExcavatorSystem::lockUndercarriage() {
+  bodies_[0].lock(initial_, SimTK::Motion::Position);
+  system_.realize(initial_, SimTK::Stage::Acceleration);
+}
+
 UndercarriageMotion ExcavatorSystem::undercarriageMotion(const State& s) const {
   const Transform& x_wu = bodies_[0].getBodyTransform(s);
   const SimTK::SpatialVec& v_wu = bodies_[0].getBodyVelocity(s);

@@ -40,6 +40,11 @@ class ExcavatorSystem {
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
   // Assembled state at t = -settle_time, sitting at the estimated static sinkage.
   const SimTK::State& initialState() const { return initial_; }
+  // Locks U at its initial pose (at rest) in the initial state: the same mechanism on a welded
+  // base, whose ZMP from the motion of every body is the rigid-base ZMP (the reference of the
+  // `rigid` ground's convergence test, docs/ground-truth.md). The contact still acts on U but
+  // cannot move it.
+  void lockUndercarriage();
 
   // Bodies in BodyIndex order (undercarriage, upper, boom, arm, bucket, rocker, link).
   const SimTK::MobilizedBody& body(BodyIndex i) const { return bodies_[static_cast<int>(i)]; }

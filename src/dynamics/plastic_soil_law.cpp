@@ -27,6 +27,7 @@ class PlasticSoilLaw final : public ContactLaw {
   double damping() const override { return c_; }
   bool isLinear() const override { return false; }
   bool hasMemory() const override { return true; }
+  double unloadingStiffness() const override { return ku_; }
   double staticSinkage(double pressure) const override { return std::pow(pressure / k_, 1.0 / n_); }
 
  private:

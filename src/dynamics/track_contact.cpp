@@ -1,6 +1,7 @@
 #include "dynamics/track_contact.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace tiplab {
@@ -23,8 +24,9 @@ const Rule kGauss5{5,
                    {0.5 * 0.2369268850561891, 0.5 * 0.4786286704993665, 0.5 * 0.5688888888888889,
                     0.5 * 0.4786286704993665, 0.5 * 0.2369268850561891}};
 
-// Keeps the part of a convex polygon where c0 + cx x + cy y > 0 (Sutherland-Hodgman).
-Polygon Clip(const Polygon& in, double c0, double cx, double cy) {
+// Keeps the part of a convex polygon where c0 + cx x + cy y > 0, or >= 0 when `closed` (so that
+// of two complementary clips one keeps a polygon lying on the line) (Sutherland-Hodgman).
+Polygon Clip(const Polygon& in, double c0, double cx, double cy, bool closed = false) {
   Polygon out;
   const std::size_t n = in.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -32,8 +34,9 @@ Polygon Clip(const Polygon& in, double c0, double cx, double cy) {
     const Point& b = in[(i + 1) % n];
     const double fa = c0 + cx * a.x() + cy * a.y();
     const double fb = c0 + cx * b.x() + cy * b.y();
-    if (fa > 0) out.push_back(a);
-    if ((fa > 0) != (fb > 0)) out.push_back(a + fa / (fa - fb) * (b - a));
+    const bool ina = closed ? fa >= 0 : fa > 0, inb = closed ? fb >= 0 : fb > 0;
+    if (ina) out.push_back(a);
+    if (ina != inb) out.push_back(a + fa / (fa - fb) * (b - a));
   }
   return out;
 }
@@ -112,14 +115,77 @@ void TrackContact::sinkageFields(const UndercarriageMotion& m, Affine* d, Affine
   dr->cy = -w.x() * r(1, 1) + w.y() * r(0, 1);
 }
 
+// The memory d_max(x) along a track's centre line is the largest of the affine sinkage profiles
+// the track has pressed into the ground, so it is convex in x, and a rut pressed by rocking is
+// piecewise linear with a kink at each pivot. Between nodes i and i + 1 it is reconstructed as
+// the larger of the neighbouring segments' secants extended into the segment (exact for a
+// piecewise-linear memory with at most one kink per segment: the chord would overestimate
+// such a kink by up to h times the change of slope / 4, which the stiff elastic branch turns
+// into a pressure error of order one over the segment), and never above the chord (which bounds
+// a convex function). The two end segments have one neighbour only and use the chord.
+int TrackContact::memoryPieces(int track, int seg, const double* mem, MemoryPiece* out) const {
+  const int n = static_cast<int>(node_x_.size());
+  const double* z = mem + track * n;
+  const double h = node_x_[1] - node_x_[0];
+  const double xa = node_x_[seg], xb = node_x_[seg + 1];
+  struct Line {
+    double c0, cx;  // value c0 + cx x [m]
+    double at(double x) const { return c0 + cx * x; }
+  };
+  const auto through = [&](int i) {  // the secant of segment i, i.e. of nodes i and i + 1
+    const double s = kMemoryScale * (z[i + 1] - z[i]) / h;
+    return Line{kMemoryScale * z[i] - s * node_x_[i], s};
+  };
+  const Line chord = through(seg);
+  Line lines[3] = {chord, chord, chord};
+  int count = 1;
+  if (seg >= 1 && seg + 2 <= n - 1) {
+    lines[count++] = through(seg - 1);
+    lines[count++] = through(seg + 1);
+  }
+  const auto value = [&](double x) {
+    if (count == 1) return chord.at(x);
+    return std::min(chord.at(x), std::max(lines[1].at(x), lines[2].at(x)));
+  };
+  // Breakpoints: where any two lines cross inside the segment.
+  std::array<double, 5> cut = {xa, xb, xb, xb, xb};  // 2 ends + at most 3 crossings
+  int cuts = 2;
+  for (int i = 0; i < count; ++i) {
+    for (int j = i + 1; j < count; ++j) {
+      const double ds = lines[i].cx - lines[j].cx;
+      if (ds == 0) continue;
+      const double x = (lines[j].c0 - lines[i].c0) / ds;
+      if (x > xa && x < xb && cuts < static_cast<int>(cut.size())) cut[cuts++] = x;
+    }
+  }
+  // Insertion sort (a handful of values; std::sort on a short std::array trips GCC 12's
+  // -Warray-bounds).
+  for (int i = 1; i < cuts; ++i) {
+    for (int j = i; j > 0 && cut[j - 1] > cut[j]; --j) std::swap(cut[j - 1], cut[j]);
+  }
+  int pieces = 0;
+  for (int i = 0; i + 1 < cuts; ++i) {
+    const double a = cut[i], b = cut[i + 1];
+    if (!(b > a)) continue;
+    const double fa = value(a), fb = value(b);
+    const double slope = (fb - fa) / (b - a);
+    out[pieces++] = MemoryPiece{a, b, fa - slope * a, slope};
+  }
+  return pieces;
+}
+
 double TrackContact::memoryAt(int track, double x, const double* mem) const {
   if (mem == nullptr) return 0.0;
   const int n = static_cast<int>(node_x_.size());
-  const double* z = mem + track * n;
   const double u = (x - node_x_[0]) / (node_x_[n - 1] - node_x_[0]) * (n - 1);
-  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, n - 2);
-  const double f = std::clamp(u - i, 0.0, 1.0);
-  return kMemoryScale * ((1.0 - f) * z[i] + f * z[i + 1]);
+  const int seg = std::clamp(static_cast<int>(std::floor(u)), 0, n - 2);
+  MemoryPiece piece[kMaxPieces];
+  const int pieces = memoryPieces(track, seg, mem, piece);
+  const double xc = std::clamp(x, node_x_[seg], node_x_[seg + 1]);
+  for (int i = 0; i < pieces; ++i) {
+    if (xc <= piece[i].b || i == pieces - 1) return piece[i].c0 + piece[i].cx * xc;
+  }
+  return 0.0;
 }
 
 TrackContact::Moments TrackContact::integratePatch(int track, const Affine& d, const Affine& dr,
@@ -129,25 +195,57 @@ TrackContact::Moments TrackContact::integratePatch(int track, const Affine& d, c
   const double y0 = yc - 0.5 * width_, y1 = yc + 0.5 * width_;
   const double c = law_->damping();
   const Rule& rule = law_->isLinear() ? kGauss3 : kGauss5;
-  for (int j = 0; j < sections_; ++j) {
-    const double x0 = -0.5 * length_ + length_ * j / sections_;
-    const double x1 = -0.5 * length_ + length_ * (j + 1) / sections_;
-    Polygon p = Clip({Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)}, d.c0, d.cx, d.cy);
-    if (c > 0 && p.size() >= 3) {
-      p = Clip(p, 1.0 + 1.5 * c * dr.c0, 1.5 * c * dr.cx, 1.5 * c * dr.cy);
-    }
-    if (p.size() < 3) continue;
+  // Adds the integral over a polygon on which the memory is d_max = m0 + mx x.
+  const auto add = [&](const Polygon& p, double m0, double mx) {
+    if (p.size() < 3) return;
     mo.area += PolygonArea(p);
     for (const Point& v : p) {
       mo.x_min = std::min(mo.x_min, v.x());
       mo.x_max = std::max(mo.x_max, v.x());
     }
     IntegratePolygon(p, rule, [&](double x, double y, double w) {
-      const double pr = w * law_->pressure(d.at(x, y), dr.at(x, y), memoryAt(track, x, mem));
+      const double pr = w * law_->pressure(d.at(x, y), dr.at(x, y), m0 + mx * x);
       mo.p += pr;
       mo.px += pr * x;
       mo.py += pr * y;
     });
+  };
+  // The loaded part of the rectangle [x0, x1] x [y0, y1]: d > 0 and the Hunt-Crossley factor > 0.
+  const auto loaded = [&](double x0, double x1) {
+    Polygon p = Clip({Point(x0, y0), Point(x1, y0), Point(x1, y1), Point(x0, y1)}, d.c0, d.cx, d.cy);
+    if (c > 0 && p.size() >= 3) {
+      p = Clip(p, 1.0 + 1.5 * c * dr.c0, 1.5 * c * dr.cx, 1.5 * c * dr.cy);
+    }
+    return p;
+  };
+  const double ku = law_->unloadingStiffness();
+  for (int j = 0; j < sections_; ++j) {
+    const double x0 = -0.5 * length_ + length_ * j / sections_;
+    const double x1 = -0.5 * length_ + length_ * (j + 1) / sections_;
+    if (mem == nullptr || !(ku > 0)) {
+      add(loaded(x0, x1), 0.0, 0.0);
+      continue;
+    }
+    // A plastic law's pressure has a kink where loading turns into reloading (d = d_max) and
+    // where the elastic branch reaches zero: each piece of affine memory is split along both
+    // lines, so that every polygon integrated has a smooth integrand.
+    MemoryPiece piece[kMaxPieces];
+    const int pieces = memoryPieces(track, j, mem, piece);
+    for (int i = 0; i < pieces; ++i) {
+      const MemoryPiece& q = piece[i];
+      const Polygon p = loaded(q.a, q.b);
+      if (p.size() < 3) continue;
+      // Virgin loading where d - d_max > 0 (both affine on the piece).
+      add(Clip(p, d.c0 - q.c0, d.cx - q.cx, d.cy, true), q.c0, q.cx);
+      // Elastic branch where d_max - d > 0, loaded while d - d_max + p(d_max) / K_u > 0; the
+      // last term is linear between the piece's ends (the error: its curvature over the piece).
+      const Polygon e = Clip(p, q.c0 - d.c0, q.cx - d.cx, -d.cy);
+      if (e.size() < 3) continue;
+      const double ma = q.c0 + q.cx * q.a, mb = q.c0 + q.cx * q.b;
+      const double la = law_->pressure(ma, 0.0, ma) / ku, lb = law_->pressure(mb, 0.0, mb) / ku;
+      const double ls = (lb - la) / (q.b - q.a);
+      add(Clip(e, d.c0 - q.c0 + la - ls * q.a, d.cx - q.cx + ls, d.cy), q.c0, q.cx);
+    }
   }
   return mo;
 }

@@ -18,7 +18,8 @@
 //   grid: the pressure sampled at the contact_points_along x contact_points_across points of
 //     a trapezoidal grid per track, each carrying its tributary area (the earlier model).
 // Soil memory (plastic laws): the largest sinkage d_max at nodes fixed on the track centre line
-//   (patch: the section ends; grid: the rows), linear between nodes; the track is assumed not
+//   (patch: the section ends; grid: the rows), between nodes the convex reconstruction of
+//   memoryPieces (exact for a rut with one kink per segment); the track is assumed not
 //   to travel over the ground (the machine works in place). States d_max' = max(d', 0) while
 //   d >= d_max, else 0; stored in units of kMemoryScale (1 um) so that the integrator controls
 //   them to its accuracy times 1 um (an error e in d_max is an error K_u e in the pressure).
@@ -120,6 +121,13 @@ class TrackContact {
     double x_min = 1e300, x_max = -1e300;
   };
   void sinkageFields(const UndercarriageMotion& m, Affine* d, Affine* d_rate) const;
+  // Memory reconstruction on segment `seg` (nodes seg, seg + 1): up to kMaxPieces affine pieces
+  // d_max = c0 + cx x on [a, b], in order; returns their count.
+  struct MemoryPiece {
+    double a, b, c0, cx;
+  };
+  static constexpr int kMaxPieces = 4;
+  int memoryPieces(int track, int seg, const double* memory, MemoryPiece* out) const;
   double memoryAt(int track, double x, const double* memory) const;
   Moments integratePatch(int track, const Affine& d, const Affine& dr, const double* mem) const;
   Moments sumGrid(int track, const Affine& d, const Affine& dr, const double* mem) const;

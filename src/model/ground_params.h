@@ -53,9 +53,11 @@ std::string SoilNames();                                   // "dry_sand, sandy_l
 
 // Elastic unloading/reloading stiffness of the plastic soils (SCM's value; reference-data s. 7).
 constexpr double kSoilUnloadingStiffness = 4.0e8;  // [Pa/m]
-// Static sinkage the `rigid` ground is given under the machine's own weight [m]: small enough
-// that the base does not rock measurably (docs/ground-truth.md), large enough to integrate.
-constexpr double kRigidStaticSinkage = 1.0e-5;
+// Static sinkage the `rigid` ground is given under the machine's own weight [m]: stiff enough
+// that, on the paper cases, the CoP is the rigid-base ZMP to 0.1 mm while every contact row is
+// loaded (10 um gave 107 mm: the base rocked on its front rows), at 2.4 times the steps of
+// 10 um (docs/ground-truth.md, "The rigid ground").
+constexpr double kRigidStaticSinkage = 1.0e-6;
 // Damping ratio of the vertical bounce on the rigid ground at its static sinkage [-].
 constexpr double kRigidDampingRatio = 0.7;
 

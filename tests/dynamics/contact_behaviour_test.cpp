@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <regex>
 
 #include "dynamics/simulate.h"
 #include "dynamics_test_util.h"
@@ -69,6 +70,54 @@ TEST(ContactBehaviour, GridRefinementConvergesToThePatchOnAPaperCase) {
   const double e80 = MaxCopDifference(g80, patch), e160 = MaxCopDifference(g160, patch);
   EXPECT_LT(e160, 0.5 * e80) << "grid 80: " << e80 << " m, grid 160: " << e160 << " m";
   EXPECT_NEAR(g160.tipover_time, patch.tipover_time, 2.5e-3);
+}
+
+std::string Table3Kinematic(const std::string& accuracy) {
+  std::string t = Table4Kinematic();
+  t = std::regex_replace(t, std::regex("duration: 2.1"), "duration: 3.0");
+  t = std::regex_replace(t, std::regex("accuracy: 1.0e-6"), "accuracy: " + accuracy);
+  t = std::regex_replace(t, std::regex("amplitude: 0.160"), "amplitude: 0.150");
+  t = std::regex_replace(t, std::regex("amplitude: 0.125"), "amplitude: 0.120");
+  t = std::regex_replace(t, std::regex("amplitude: 0.030"), "amplitude: 0.025");
+  return t;
+}
+
+// The `rigid` ground is the rigid limit where the paper's Table 3 (kinematic drive) keeps the
+// base on all its contact rows: there the contact CoP is the ZMP of the same mechanism on a
+// welded base (U locked) to 0.1 mm, the bound. Measured at 1 um static sinkage and
+// accuracy 1e-8 (so that the integrator's error, about 0.1 mm at the paper's 1e-6, is not
+// counted): 0.036 mm; at the earlier 10 um the base rocked by 0.42 deg on its front rows and
+// landed back with impacts: 107 mm. Once the rear rows lift (the CoP past the kern, L/6 ahead
+// of the track centre, on any Winkler ground) the base's rocking is physics of the stiffness
+// and converges slowly with it (docs/ground-truth.md); here it stays below 0.1 deg.
+TEST(ContactBehaviour, RigidGroundCopIsTheRigidBaseZmpOnAPaperCase) {
+  const ExcavatorModel m = testing::PaperWithGround(
+      "{type: rigid, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, "
+      "damping_time: 0.005}}");
+  const Scenario sc = testing::ParseScenario(Table3Kinematic("1.0e-8"), m);
+  const ExcavatorSystem free_base(m, sc);
+  ExcavatorSystem welded(m, sc);
+  welded.lockUndercarriage();
+  const SimulationResult r = Simulate(free_base), ref = Simulate(welded);
+  ASSERT_TRUE(r.ok) << r.failure;
+  ASSERT_TRUE(ref.ok) << ref.failure;
+  ASSERT_EQ(r.records.size(), ref.records.size());
+  constexpr double kRigidBaseTol = 1e-4;  // [m] the bound
+  const int last_row = m.undercarriage.contact_points_along - 1;
+  double worst = 0, max_pitch = 0;
+  int fully_loaded = 0;
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    const TruthRecord& x = r.records[i];
+    EXPECT_NEAR(ref.records[i].u_origin_W.x(), ref.records[0].u_origin_W.x(), 1e-12);  // locked
+    max_pitch = std::max(max_pitch, std::abs(x.pitch));
+    if (x.first_loaded_row != 0 || x.last_loaded_row != last_row) continue;
+    ++fully_loaded;
+    worst = std::max(worst, (x.cop_U - ref.records[i].zmp_W).norm());
+  }
+  EXPECT_GT(fully_loaded, 500) << "the comparison needs the fully loaded phases";
+  EXPECT_LT(worst, kRigidBaseTol);
+  EXPECT_LT(r.tipover_time, 0.0);
+  EXPECT_LT(max_pitch, 0.1 * M_PI / 180);
 }
 
 std::string Slope(const std::string& drive) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -264,6 +265,82 @@ TEST(TrackContact, PlasticSoilReloadsOnTheElasticLine) {
   step_to(d1, d1 + leg, steps, [&](double d, double p) {
     EXPECT_NEAR(p, k * std::pow(d, n), tol) << "loading past d1 at " << d;
   });
+}
+
+// A rut pressed by rocking is piecewise linear with a kink at the pivot. With the kink inside a
+// section (8 sections, nodes every 25 mm) and the track lying in the rut at a different pitch,
+// the load is carried by the stiff elastic branch within about 8 mm of the kink. The patch
+// integral of the memory's reconstruction (exact for one kink per section) matches a direct
+// midpoint sum of the law over a fine grid with the exact rut; the chord between nodes, the
+// earlier reconstruction, overestimates the rut by 72 um at the kink (more than the 85 um of
+// elastic rebound) and is far off, so this test tells the two apart.
+TEST(TrackContact, PlasticRutWithAKinkMatchesAFineSumOfTheExactRut) {
+  GroundParams g;
+  g.type = GroundType::kBekker;
+  g.stiffness = 7.85e6;  // LETE sand under 40 mm shoes [Pa/m^n]
+  g.exponent = 0.79;
+  g.plastic = true;
+  g.unloading_stiffness = kSoilUnloadingStiffness;
+  ContactSwitches sw;
+  sw.damping = false;
+  sw.friction = false;
+  const Undercarriage uc = ScaleTracks("patch", 20, 2, 8);
+  const TrackContact c(uc, g, sw);
+  const auto law = MakeContactLaw("plastic_soil", g, sw);
+  const int nodes = 9;
+  ASSERT_EQ(c.stateCount(), 2 * nodes);
+  // The rut: slopes -0.002 and +0.01 meeting at x_k = -0.015 m (in section 3 of 0..7), 1 mm deep.
+  const double xk = -0.015, dk = 1e-3;
+  const auto rut = [&](double x) { return dk + std::max(-0.002 * (x - xk), 0.01 * (x - xk)); };
+  std::vector<double> z(c.stateCount());
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < nodes; ++i) z[k * nodes + i] = rut(-0.1 + 0.025 * i) / TrackContact::kMemoryScale;
+  }
+  // The track now: slope 0.003 along x, 10 um above the rut's bottom at the kink, rolled a bit.
+  const double pitch = std::asin(0.003), roll = 5e-4;
+  UndercarriageMotion m;
+  m.R_WU = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+               .toRotationMatrix();
+  m.p_WUo.z() = -(dk - 1e-5) - m.R_WU(2, 0) * xk;  // d(x_k, 0) = dk - 10 um
+  const auto sinkage = [&](double x, double y) {
+    return -(m.p_WUo.z() + m.R_WU(2, 0) * x + m.R_WU(2, 1) * y);
+  };
+  const auto chord = [&](double x) {
+    const int i = std::clamp(static_cast<int>(std::floor((x + 0.1) / 0.025)), 0, nodes - 2);
+    const double x0 = -0.1 + 0.025 * i, f = (x - x0) / 0.025;
+    return (1 - f) * rut(x0) + f * rut(x0 + 0.025);
+  };
+  // Midpoint sum over nx x ny cells per track: normal force and CoP x of track k.
+  const auto fine = [&](int k, int nx, int ny, const auto& memory) {
+    const double yc = (k == 0 ? -0.08 : 0.08), hx = 0.2 / nx, hy = 0.04 / ny;
+    double f = 0, fx = 0;
+    for (int i = 0; i < nx; ++i) {
+      const double x = -0.1 + (i + 0.5) * hx;
+      const double mem = memory(x);
+      for (int j = 0; j < ny; ++j) {
+        const double y = yc - 0.02 + (j + 0.5) * hy;
+        const double p = law->pressure(sinkage(x, y), 0.0, mem) * hx * hy;
+        f += p;
+        fx += p * x;
+      }
+    }
+    return Eigen::Vector2d(f, fx / f);
+  };
+  // Integration error of the piece-wise patch (the rebound depth p(d_max) / K_u taken linear
+  // on each piece; Gauss on d^n): measured 2e-6 relative; bound 1e-4 of the load and 1 um.
+  constexpr double kForceTol = 1e-4, kCopTol = 1e-6;
+  const ContactWrench w = c.calcWrench(m, z.data());
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d f1 = fine(k, 20000, 20, rut), f2 = fine(k, 40000, 40, rut);
+    const Eigen::Vector2d fc = fine(k, 40000, 40, chord);
+    ASSERT_GT(f2.x(), 0.0);
+    const double grid_f = std::abs(f1.x() - f2.x()), grid_x = std::abs(f1.y() - f2.y());
+    EXPECT_NEAR(w.track[k].normal, f2.x(), kForceTol * f2.x() + grid_f) << "track " << k;
+    EXPECT_NEAR(w.track[k].cop_U.x(), f2.y(), kCopTol + grid_x) << "track " << k;
+    // The chord's error is many times the bound (the test can tell them apart).
+    EXPECT_GT(std::abs(fc.x() - f2.x()), 100 * kForceTol * f2.x()) << "track " << k;
+  }
 }
 
 // Bristle friction: below the capacity a constant tangential force is held by a deflection
