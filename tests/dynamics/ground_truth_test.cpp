@@ -30,8 +30,11 @@ void CheckStatic(const std::string& model_name, const std::string& strokes, doub
   ASSERT_TRUE(res.ok) << res.failure;
   const TruthRecord& r = res.records.back();
   const double weight = TotalMass(sys) * sc.gravity;
-  // 1e-6 relative: the residual rocking after 2 s of a damped settle is far below that.
-  EXPECT_NEAR(r.contact_force_W.z() / weight, 1.0, 1e-6) << model_name << " " << strokes;
+  // 3e-6 relative: the integrator's position error (about 1e-12 m at accuracy 1e-8) against the
+  // rigid ground's 1 um static sinkage (measured 1.07e-6 on the scale model; it was below 1e-6
+  // at 10 um); the residual rocking after 2 s of a damped settle is far below that.
+  constexpr double kWeightRel = 3e-6;
+  EXPECT_NEAR(r.contact_force_W.z() / weight, 1.0, kWeightRel) << model_name << " " << strokes;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) com += sys.kinematics().masses()[i] * r.com_p[i];
   com /= TotalMass(sys);
