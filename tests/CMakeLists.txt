@@ -34,11 +34,15 @@ tiplab_add_test(dynamics_tests full
   dynamics/contact_behaviour_test.cpp
   dynamics/ground_truth_test.cpp
   dynamics/simulation_behaviour_test.cpp)
+# External loads in the ground truth against statics (docs/loads.md); about N s.
+tiplab_add_test(loads_truth_tests full
+  dynamics/loads_truth_test.cpp)
 tiplab_add_test(dynamics_unit_tests quick
   dynamics/hydraulic_cylinder_test.cpp
   dynamics/stroke_command_test.cpp
   dynamics/tip_events_test.cpp
   dynamics/scenario_checks_test.cpp
+  dynamics/loads_test.cpp
   dynamics/track_contact_test.cpp)
 tiplab_add_test(estimation_filter_tests quick
   estimation/noise_test.cpp

@@ -2,6 +2,7 @@
 
 #include "dynamics/drive_registry.h"
 #include "dynamics/point_load_force.h"
+#include "dynamics/tip_load_force.h"
 
 #include <cmath>
 #include <sstream>
@@ -158,6 +159,7 @@ ExcavatorSystem::ExcavatorSystem(const ExcavatorModel& model, const Scenario& sc
   buildContact();
   buildDrives();
   AddPointLoadForce(*this, forces_);
+  AddTipLoadForce(*this, forces_);
   assemble();
 }
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/physical_bounds.h"
+#include "dynamics/scenario_loads.h"
 
 namespace tiplab {
 namespace {
@@ -169,6 +170,9 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
                                 kMaxGeometry));
     }
     p.finish();
+  }
+  if (m.has("loads")) {
+    ReadScenarioLoads(m.getMap("loads"), &s.point_loads, &s.loads, &s.input_files);
   }
   if (m.has("gravity")) {
     s.gravity = m.getPositive("gravity");

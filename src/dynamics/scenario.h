@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/yaml_reader.h"
+#include "dynamics/external_loads.h"
 #include "dynamics/point_load.h"
 #include "dynamics/stroke_command.h"
 #include "model/excavator_model.h"
@@ -77,9 +78,11 @@ struct Scenario {
   double slope_roll = 0;   // rotation about x [rad]
   double payload_mass = 0;             // [kg], rigidly in the bucket
   Eigen::Vector3d payload_com{0, 0, 0};  // in S at the reference pose [m]
-  // External loads along gravity (dynamics/point_load.h). Set by programs (the lift-chart
-  // verification); a scenario file has no key for them yet.
+  // External loads along gravity (dynamics/point_load.h): programs (the lift-chart
+  // verification) and the file's `loads.point_loads`.
   std::vector<PointLoad> point_loads;
+  // The other external loads of `loads:` (dynamics/external_loads.h, docs/loads.md).
+  ScenarioLoads loads;
   double gravity = 9.80665;            // [m/s^2]
   // The run ends as a tip-over once the undercarriage tilts beyond this (records are kept);
   // past it the grid under the tracks is no longer the only contact a real machine has.

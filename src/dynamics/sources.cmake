@@ -6,6 +6,7 @@ target_sources(tiplab PRIVATE
   dynamics/cylinder_force.cpp
   dynamics/drive_registry.cpp
   dynamics/excavator_system.cpp
+  dynamics/external_loads.cpp
   dynamics/hunt_crossley_law.cpp
   dynamics/hydraulic_cylinder.cpp
   dynamics/hydraulic_drive.cpp
@@ -14,9 +15,11 @@ target_sources(tiplab PRIVATE
   dynamics/point_load_force.cpp
   dynamics/plastic_soil_law.cpp
   dynamics/scenario.cpp
+  dynamics/scenario_loads.cpp
   dynamics/servo_drive.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp
+  dynamics/tip_load_force.cpp
   dynamics/tip_events.cpp
   dynamics/track_contact.cpp
   dynamics/track_friction.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dynamics/point_load_force.h"
+#include "dynamics/tip_load_force.h"
 
 namespace tiplab {
 
@@ -238,6 +239,19 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     r.external_force_W += l.force_W;
     r.external_moment_W += l.point_W.cross(l.force_W);
   }
+  {
+    const TipLoads tl = CalcTipLoads(sys, s);
+    for (const AppliedLoad& l : tl.payload) {
+      r.external_force_W += l.force_W;
+      r.external_moment_W += l.point_W.cross(l.force_W);
+    }
+    r.bucket_ground_force_W = tl.groundAtTip();
+    r.bucket_tip_W = tl.tip_W;
+    r.bucket_ground_normal = tl.contact_normal;
+    r.scheduled_payload = tl.payload_mass;
+    r.external_force_W += r.bucket_ground_force_W;
+    r.external_moment_W += r.bucket_tip_W.cross(r.bucket_ground_force_W);
+  }
   dyn_f -= r.external_force_W;
   dyn_m -= r.external_moment_W;
   FillStabilityMargins(sys, x_wu, ToEigen(u.getBodyAngularVelocity(s)), masses, &r);
@@ -274,6 +288,10 @@ std::string TruthCsvHeader() {
   // run adds the cylinders' work and the hydraulic energy, which are not accounted.
   h += ",passive_kinetic_energy,passive_potential_energy,constraint_error,newton_residual";
   h += ",edge_load,com_x,com_y,com_z,esm,esm_dynamic,esm_edge";
+  // External loads (docs/loads.md), appended after the earlier columns.
+  h += ",ext_fx,ext_fy,ext_fz,ext_mx,ext_my,ext_mz,bucket_ground_fx,bucket_ground_fy,"
+       "bucket_ground_fz,bucket_tip_x,bucket_tip_y,bucket_tip_z,bucket_ground_normal,"
+       "scheduled_payload";
   return h;
 }
 
@@ -306,6 +324,11 @@ std::string TruthCsvRow(const TruthRecord& r) {
   fmt::format_to(std::back_inserter(out), ",{}", static_cast<int>(r.edge_load));
   num(r.com_W.x()), num(r.com_W.y()), num(r.com_W.z()), num(r.esm), num(r.esm_dynamic);
   fmt::format_to(std::back_inserter(out), ",{}", static_cast<int>(r.esm_edge));
+  for (const Eigen::Vector3d* v : {&r.external_force_W, &r.external_moment_W,
+                                   &r.bucket_ground_force_W, &r.bucket_tip_W}) {
+    num(v->x()), num(v->y()), num(v->z());
+  }
+  num(r.bucket_ground_normal), num(r.scheduled_payload);
   return fmt::to_string(out);
 }
 

@@ -62,7 +62,8 @@ struct TruthRecord {
   std::array<CylinderReading, 3> cylinders;
   double kinetic_energy = 0, potential_energy = 0;  // gravity + ground elastic [J]
   double constraint_error = 0;                      // max |loop-closure error| [m]
-  // External loads (scenario point_loads): total force and its moment about W's origin [N, N m].
+  // External loads (point loads and every load of `loads:`, the bucket-ground force included):
+  // total force and its moment about W's origin [N, N m].
   Eigen::Vector3d external_force_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d external_moment_W = Eigen::Vector3d::Zero();
   double newton_residual = 0;  // |sum f_contact + M g + f_external - sum m a_com| [N]
@@ -74,6 +75,14 @@ struct TruthRecord {
   // links' own motion about the edge is not counted).
   double esm = 0, esm_dynamic = 0;
   SupportEdge esm_edge = SupportEdge::kNone;
+  // The scenario's `loads:` (dynamics/tip_load_force.h). What the ground applies to the bucket
+  // at its tip (prescribed series + digging law + bucket-ground contact), in G [N], and the
+  // tip's position [m]: part of external_force_W, not of the CoP (the tracks' only). The
+  // contact's normal part [N] and the payload the schedule carries now [kg].
+  Eigen::Vector3d bucket_ground_force_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bucket_tip_W = Eigen::Vector3d::Zero();
+  double bucket_ground_normal = 0;
+  double scheduled_payload = 0;
 };
 
 // Measures a state realized to Stage::Acceleration.
