@@ -34,7 +34,7 @@ tiplab_add_test(dynamics_tests full
   dynamics/contact_behaviour_test.cpp
   dynamics/ground_truth_test.cpp
   dynamics/simulation_behaviour_test.cpp)
-# External loads in the ground truth against statics (docs/loads.md); about N s.
+# External loads in the ground truth against statics (docs/loads.md); about 13 s.
 tiplab_add_test(loads_truth_tests full
   dynamics/loads_truth_test.cpp)
 tiplab_add_test(dynamics_unit_tests quick

@@ -3,9 +3,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "common/files.h"
 #include "common/physical_bounds.h"
 
 namespace tiplab {
@@ -235,17 +235,18 @@ void ReadScenarioLoads(const YamlMap& m, std::vector<PointLoad>* point_loads,
     const YamlMap tm = m.getMap("tip_force");
     const YamlValue fv = tm.get("file");
     const std::string path = ResolveBesides(fv.location().file, fv.asString());
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fv.fail("cannot open " + path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) fv.fail("cannot read " + path);
-    auto series = std::make_shared<TipForceSeries>(ParseTipForceCsv(text.str(), path));
+    std::string content;
+    try {
+      content = ReadWholeFile(path);
+    } catch (const std::runtime_error& e) {
+      fv.fail(e.what());
+    }
+    auto series = std::make_shared<TipForceSeries>(ParseTipForceCsv(content, path));
     series->frame = tm.getChoice("frame", {"ground", "upper"}) == "upper"
                         ? TipForceSeries::Frame::kUpper
                         : TipForceSeries::Frame::kGround;
     tm.finish();
-    if (files) files->push_back(InputFile{path, text.str()});
+    if (files) files->push_back(InputFile{path, content});
     loads->tip_force = series;
   }
   if (m.has("digging")) {

@@ -145,6 +145,25 @@ TEST_F(LoadsFile, UnknownKeysAndBodiesAreErrors) {
               HasSubstr("loads.point_loads[0].initial: must not be negative"));
 }
 
+// The bundled load scenarios load with their models (Bundled.ModelsAndExperimentsValidate checks
+// experiments/*.yaml only) and use the loads their names promise.
+TEST(LoadScenarios, BundledOnesLoadWithTheirModels) {
+  for (const char* model : {"paper_scale", "full_size"}) {
+    const ExcavatorModel m = BundledModel(model);
+    const std::string prefix = std::string(TIPLAB_SOURCE_DIR) + "/experiments/scenarios/" +
+                               (std::string(model) == "paper_scale" ? "paper" : "full_size");
+    const Scenario lift = LoadScenarioFile(prefix + "_lift_at_reach.yaml", m);
+    ASSERT_EQ(lift.point_loads.size(), 1u) << model;
+    EXPECT_GT(lift.point_loads[0].rate, 0) << model;
+    const Scenario dig = LoadScenarioFile(prefix + "_dig_and_swing.yaml", m);
+    EXPECT_TRUE(dig.loads.digging && dig.loads.bucket_ground) << model;
+    EXPECT_GT(dig.swing_amplitude, 0) << model;
+    const Scenario slew = LoadScenarioFile(prefix + "_slope_slew_load.yaml", m);
+    EXPECT_NE(slew.slope_roll, 0) << model;
+    EXPECT_FALSE(slew.loads.payload.steps.empty()) << model;
+  }
+}
+
 TEST(LoadLaws, DiggingLawMatchesItsClosedForm) {
   DiggingLaw d;
   d.width = 0.5, d.unit_weight = 18000, d.cohesion = 5000, d.n_gamma = 2.5, d.n_c = 4;
