@@ -15,7 +15,8 @@ function(tiplab_add_test name label)
 endfunction()
 
 tiplab_add_test(common_tests quick
-  common/yaml_reader_test.cpp)
+  common/yaml_reader_test.cpp
+  common/number_format_test.cpp)
 tiplab_add_test(model_tests quick
   model/support_test.cpp
   model/model_loader_test.cpp

@@ -73,11 +73,15 @@ Action AddSimulateCommand(CLI::App& app) {
       SimulateControl control;
       control.keep_records = false;  // streamed to the file
       control.stop = &InterruptSignal();
+      std::string line;  // one buffer for every row (the FILE buffers the writes)
       res = Simulate(
           *sys,
           [&](const TruthRecord& r) {
             try {
-              csv.write(TruthCsvRow(r) + "\n");
+              line.clear();
+              AppendTruthCsvRow(r, &line);
+              line.push_back('\n');
+              csv.write(line);
             } catch (const std::exception& e) {
               write_error = e.what();
               throw;

@@ -5,4 +5,5 @@ target_sources(tiplab PRIVATE
   common/yaml_reader.cpp
   common/text_escape.cpp
   common/csv_table.cpp
+  common/number_format.cpp
 )

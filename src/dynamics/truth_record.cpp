@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/number_format.h"
 #include "dynamics/point_load_force.h"
 
 namespace tiplab {
@@ -277,17 +278,23 @@ std::string TruthCsvHeader() {
   return h;
 }
 
-std::string TruthCsvRow(const TruthRecord& r) {
-  fmt::memory_buffer out;
-  const auto num = [&out](double v) { fmt::format_to(std::back_inserter(out), ",{:.17g}", v); };
-  fmt::format_to(std::back_inserter(out), "{:.17g}", r.t);
+void AppendTruthCsvRow(const TruthRecord& r, std::string* out) {
+  // AppendG17 prints what "{:.17g}" printed before (common/number_format.h): same bytes.
+  const auto num = [out](double v) {
+    out->push_back(',');
+    AppendG17(v, out);
+  };
+  const auto integer = [out](long v) {
+    out->push_back(',');
+    AppendInt(v, out);
+  };
+  AppendG17(r.t, out);
   num(r.cop_W.x()), num(r.cop_W.y()), num(r.cop_U.x()), num(r.cop_U.y());
   num(r.zmp_W.x()), num(r.zmp_W.y());
   num(r.contact_force_W.x()), num(r.contact_force_W.y()), num(r.contact_force_W.z());
   num(r.normal_right), num(r.normal_left);
-  fmt::format_to(std::back_inserter(out), ",{},{},{},{},{}", r.points_in_contact,
-                 r.first_loaded_row, r.last_loaded_row, int(r.rear_edge_loaded),
-                 int(r.front_edge_loaded));
+  integer(r.points_in_contact), integer(r.first_loaded_row), integer(r.last_loaded_row);
+  integer(r.rear_edge_loaded), integer(r.front_edge_loaded);
   num(r.u_origin_W.x()), num(r.u_origin_W.y()), num(r.u_origin_W.z());
   num(r.roll), num(r.pitch), num(r.yaw), num(r.roll_rate), num(r.pitch_rate), num(r.yaw_rate);
   num(r.upper_roll), num(r.upper_pitch), num(r.upper_roll_rate), num(r.upper_pitch_rate);
@@ -303,10 +310,16 @@ std::string TruthCsvRow(const TruthRecord& r) {
     num(c.length), num(c.rate), num(c.stroke_ref), num(c.force), num(c.p1), num(c.p2), num(c.spool);
   }
   num(r.kinetic_energy), num(r.potential_energy), num(r.constraint_error), num(r.newton_residual);
-  fmt::format_to(std::back_inserter(out), ",{}", static_cast<int>(r.edge_load));
+  integer(static_cast<int>(r.edge_load));
   num(r.com_W.x()), num(r.com_W.y()), num(r.com_W.z()), num(r.esm), num(r.esm_dynamic);
-  fmt::format_to(std::back_inserter(out), ",{}", static_cast<int>(r.esm_edge));
-  return fmt::to_string(out);
+  integer(static_cast<int>(r.esm_edge));
+}
+
+std::string TruthCsvRow(const TruthRecord& r) {
+  std::string out;
+  out.reserve(4096);
+  AppendTruthCsvRow(r, &out);
+  return out;
 }
 
 }  // namespace tiplab

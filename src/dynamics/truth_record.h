@@ -82,5 +82,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s);
 // CSV header and row (fixed column order; see docs/ground-truth.md).
 std::string TruthCsvHeader();
 std::string TruthCsvRow(const TruthRecord& r);
+// The row appended to `out` (no newline): a streaming writer reuses one buffer.
+void AppendTruthCsvRow(const TruthRecord& r, std::string* out);
 
 }  // namespace tiplab

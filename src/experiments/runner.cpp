@@ -76,7 +76,10 @@ void EnsureTruth(TruthEntry& t, const CaseInputs& c, const ExperimentSpec& e,
   ++cache.simulations;
   if (e.truth_series) {
     std::string csv = TruthCsvHeader() + "\n";
-    for (const TruthRecord& r : t.records) csv += TruthCsvRow(r) + "\n";
+    for (const TruthRecord& r : t.records) {
+      AppendTruthCsvRow(r, &csv);
+      csv.push_back('\n');
+    }
     WriteFileAtomically(out_dir + "/truth/" + HashText(c.physical_key) + ".csv", csv);
   }
   t.done = true;
