@@ -10,3 +10,8 @@ target_compile_definitions(estimator_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJ
 add_executable(ground_truth_benchmark ground_truth_benchmark.cpp)
 target_link_libraries(ground_truth_benchmark PRIVATE tiplab tiplab_warnings)
 target_compile_definitions(ground_truth_benchmark PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Measurement: eigenvalues of the ODE Jacobian at a few times (which states limit the step).
+add_executable(step_limit_probe step_limit_probe.cpp)
+target_link_libraries(step_limit_probe PRIVATE tiplab tiplab_warnings)
+target_compile_definitions(step_limit_probe PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
