@@ -126,7 +126,7 @@ void CvodeBdf::Initialize(double t0, const double* y0) {
 void CvodeBdf::AdvanceTo(double t_out, double* y_out) {
   Impl& m = *impl_;
   if (!m.initialized) throw SolverError("CvodeBdf::AdvanceTo called before Initialize", 0);
-  m.Check(CVodeSetStopTime(m.mem, t_out), "CVodeSetStopTime");
+  if (m.options.stop_at_output) m.Check(CVodeSetStopTime(m.mem, t_out), "CVodeSetStopTime");
   realtype t_reached = m.t;
   m.Check(CVode(m.mem, t_out, m.y, &t_reached, CV_NORMAL), "CVode");
   m.t = t_reached;

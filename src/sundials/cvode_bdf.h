@@ -41,6 +41,11 @@ class TIPLAB_SUNDIALS_API CvodeBdf {
     double max_step = 0.0;             // 0: unlimited
     JacobianFn jacobian;               // empty: difference-quotient Jacobian
     ProjectionFn projection;           // empty: no projection
+    // true: every AdvanceTo stops CVODE's step at t_out (a stop time), so the output times cut
+    // the steps. false: CVODE steps past t_out as its error control allows and interpolates
+    // y(t_out) from its history (CV_NORMAL without a stop time): the output rate then does not
+    // change the step sequence.
+    bool stop_at_output = true;
   };
 
   CvodeBdf(int n, RhsFn rhs, Options options);
@@ -50,7 +55,8 @@ class TIPLAB_SUNDIALS_API CvodeBdf {
 
   // Start (or restart, e.g. after a discontinuity) at t0 with state y0[n].
   void Initialize(double t0, const double* y0);
-  // Integrate to t_out (never beyond it) and write y(t_out) into y_out[n].
+  // Integrate to t_out (never beyond it when options.stop_at_output; else possibly beyond it,
+  // interpolating) and write y(t_out) into y_out[n].
   void AdvanceTo(double t_out, double* y_out);
 
   int size() const;

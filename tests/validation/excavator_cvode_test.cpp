@@ -66,7 +66,7 @@ TEST(ExcavatorCvode, ScenarioKeysAreStrict) {
 class CvodeAgreement : public ::testing::TestWithParam<DriveMode> {};
 
 // CVODE against RK-Merson, both at accuracy 1e-8: the CoP trajectories agree to 1e-5 m
-// (measured: 1.8e-6 m kinematic, 2.4e-7 servo, 1.8e-7 hydraulic); Newton's law, ZMP = CoP and
+// (measured with interpolated outputs: 3.1e-6 m kinematic, 3.0e-6 servo, 2.2e-7 hydraulic); Newton's law, ZMP = CoP and
 // loop closure hold on CVODE's (projected) records to the bounds of tests/dynamics.
 TEST_P(CvodeAgreement, CopMatchesRungeKuttaMersonAndPhysicsHolds) {
   const ExcavatorModel m = PaperModel();
