@@ -66,8 +66,9 @@ TEST(ExcavatorCvode, ScenarioKeysAreStrict) {
 class CvodeAgreement : public ::testing::TestWithParam<DriveMode> {};
 
 // CVODE against RK-Merson, both at accuracy 1e-8: the CoP trajectories agree to 1e-5 m
-// (measured with interpolated outputs: 3.1e-6 m kinematic, 3.0e-6 servo, 2.2e-7 hydraulic); Newton's law, ZMP = CoP and
-// loop closure hold on CVODE's (projected) records to the bounds of tests/dynamics.
+// (measured with interpolated outputs: 3.1e-6 m kinematic, 3.0e-6 servo, 2.2e-7 hydraulic);
+// Newton's law, ZMP = CoP and loop closure hold on CVODE's (projected) records to the bounds
+// of tests/dynamics.
 TEST_P(CvodeAgreement, CopMatchesRungeKuttaMersonAndPhysicsHolds) {
   const ExcavatorModel m = PaperModel();
   const double acc = 1e-8;
