@@ -15,3 +15,8 @@ target_compile_definitions(ground_truth_benchmark PRIVATE TIPLAB_SOURCE_DIR="${P
 add_executable(contact_convergence contact_convergence.cpp)
 target_link_libraries(contact_convergence PRIVATE tiplab tiplab_warnings)
 target_compile_definitions(contact_convergence PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Measurement: eigenvalues of the ODE Jacobian at a few times (which states limit the step).
+add_executable(step_limit_probe step_limit_probe.cpp)
+target_link_libraries(step_limit_probe PRIVATE tiplab tiplab_warnings)
+target_compile_definitions(step_limit_probe PRIVATE TIPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
