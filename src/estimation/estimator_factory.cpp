@@ -4,6 +4,7 @@
 
 #include "estimation/cog_estimator.h"
 #include "estimation/kalman_zmp_estimator.h"
+#include "estimation/load_sensing_estimator.h"
 #include "estimation/sczmp_estimator.h"
 #include "estimation/zmp_estimator.h"
 
@@ -45,6 +46,7 @@ const std::vector<EstimatorEntry>& EstimatorRegistry() {
       Entry<ZmpEstimator>("zmp"),
       Entry<SczmpEstimator>("sczmp"),
       Entry<KalmanZmpEstimator>("kalman_zmp"),
+      Entry<LoadSensingEstimator>("load_sensing"),
   };
   return registry;
 }

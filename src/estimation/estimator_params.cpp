@@ -29,6 +29,7 @@ const char* ScopeModeName(ScopeMode m) {
 const char* FilterTypeName(FilterType f) {
   return f == FilterType::kFirstOrder ? "first_order" : "butterworth2";
 }
+const char* LoadModelName(LoadModel m) { return m == LoadModel::kGeneral ? "general" : "vertical"; }
 
 EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
                                     const std::string& estimator, unsigned sections) {
@@ -38,7 +39,7 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
       {"warning", kParamWarning},       {"accel_source", kParamAccelSource},
       {"differentiation", kParamDifferentiation}, {"rotational_inertia", kParamRotationalInertia},
       {"scope", kParamScope},           {"filter", kParamFilter},
-      {"kalman", kParamKalman}};
+      {"kalman", kParamKalman},         {"load_sensing", kParamLoadSensing}};
   std::string takes;
   for (const auto& [key, bit] : kKeys) {
     if (sections & bit) takes += std::string(takes.empty() ? "" : ", ") + key;
@@ -117,6 +118,29 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
     OptPositive(k, "attitude_time_constant", &p.kalman.attitude_time_constant);
     if (p.kalman.base_rocking && !p.kalman.use_imu) k.fail("base_rocking needs use_imu: true");
     k.finish();
+  }
+  if (map.has("load_sensing")) {
+    const YamlMap l = map.getMap("load_sensing");
+    LoadSensingParams& ls = p.load_sensing;
+    if (l.has("friction")) ls.friction_model = l.getChoice("friction", {"model", "none"}) == "model";
+    if (l.has("load")) {
+      ls.load = l.getChoice("load", {"general", "vertical"}) == "general" ? LoadModel::kGeneral
+                                                                          : LoadModel::kVertical;
+    }
+    if (l.has("dynamics")) ls.dynamics = l.getChoice("dynamics", {"motion", "static"}) == "motion";
+    if (l.has("filter")) {
+      const std::string f = l.getChoice("filter", {"none", "first_order", "butterworth2"});
+      ls.filter_enabled = f != "none";
+      ls.filter = f == "first_order" ? FilterType::kFirstOrder : FilterType::kButterworth2;
+    }
+    OptPositive(l, "cutoff_hz", &ls.cutoff_hz);
+    if (ls.filter_enabled && !(ls.cutoff_hz < 0.5 / p.sample_period)) {
+      const std::string msg = "cutoff_hz must be below fs/2";
+      if (l.has("cutoff_hz")) l.get("cutoff_hz").fail(msg);
+      l.fail(msg);
+    }
+    if (l.has("min_sine")) ls.min_sine = l.getInRange("min_sine", 0.0, 1.0);
+    l.finish();
   }
   map.finish();
   return p;

@@ -43,6 +43,24 @@ struct KalmanParams {
   double attitude_time_constant = 1.0;  // complementary filter of a raw U IMU [s]
 };
 
+// load_sensing (docs/estimators.md, "Load sensing"): the external wrench on the bucket from the
+// cylinder pressures.
+enum class LoadModel {
+  kGeneral,   // any planar wrench on the bucket (Fx, Fz, M): three unknowns, three cylinders
+  kVertical,  // a vertical force only (a payload's weight): weighted least squares
+};
+struct LoadSensingParams {
+  bool friction_model = true;  // subtract the model file's seal friction at the stroke rate
+  LoadModel load = LoadModel::kGeneral;
+  bool dynamics = true;        // true: accelerations from the measured motion; false: static
+  bool filter_enabled = false;  // low-pass the sensed external wrench (the correction mode)
+  FilterType filter = FilterType::kButterworth2;
+  double cutoff_hz = 2.0;      // [Hz], below fs/2
+  // kGeneral: below this |sin| of the angle between the boom line A1-B3 and the arm line B3-C4
+  // the 3x3 solve is ill-conditioned; the vertical model is used instead [-].
+  double min_sine = 0.1;
+};
+
 struct EstimatorParams {
   double sample_period = 0.01;  // nominal sample period T [s] (filters, differentiators)
   WarningConfig warning;        // all estimators
@@ -57,11 +75,13 @@ struct EstimatorParams {
   double cutoff_hz = 5.0;     // low-pass cut-off for F_diff [Hz]
   // kalman_zmp
   KalmanParams kalman;
+  // load_sensing
+  LoadSensingParams load_sensing;
 };
 
 // Key sections (bit flags): warning {threshold, hysteresis, debounce}; accel_source;
 // differentiation {method, window, order}; rotational_inertia; scope {mode, fixed};
-// filter {type, cutoff_hz}; kalman {...}.
+// filter {type, cutoff_hz}; kalman {...}; load_sensing {...}.
 enum ParamSection : unsigned {
   kParamWarning = 1u << 0,
   kParamAccelSource = 1u << 1,
@@ -70,6 +90,7 @@ enum ParamSection : unsigned {
   kParamScope = 1u << 4,
   kParamFilter = 1u << 5,
   kParamKalman = 1u << 6,
+  kParamLoadSensing = 1u << 7,
 };
 
 // Reads the keys of `map` (all optional) over the defaults, with sample_period given; a key
@@ -81,5 +102,6 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
 const char* AccelSourceName(AccelSource s);
 const char* ScopeModeName(ScopeMode m);
 const char* FilterTypeName(FilterType f);
+const char* LoadModelName(LoadModel m);
 
 }  // namespace tiplab

@@ -8,6 +8,8 @@ target_sources(tiplab PRIVATE
   estimation/estimator_params.cpp
   estimation/filters.cpp
   estimation/kalman_zmp_estimator.cpp
+  estimation/load_sensing_estimator.cpp
+  estimation/load_wrench.cpp
   estimation/mass_kinematics.cpp
   estimation/motion_from_sensors.cpp
   estimation/noise.cpp
