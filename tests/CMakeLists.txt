@@ -54,6 +54,7 @@ tiplab_add_test(estimation_tests quick
   estimation/warning_logic_test.cpp
   estimation/attitude_filter_test.cpp
   estimation/mass_kinematics_test.cpp
+  estimation/load_sensing_test.cpp
   estimation/sample_stream.cpp)
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp
@@ -124,6 +125,7 @@ tiplab_add_test(experiment_protocol_tests full
   experiments/protocol_test.cpp)
 tiplab_add_test(estimators_vs_truth_tests full
   experiments/estimators_vs_truth_test.cpp
+  experiments/load_sensing_vs_truth_test.cpp
   experiments/slope_frame_test.cpp)
 
 # The excavator integrated by the isolated CVODE, and the integrator cross-check (reduced).

@@ -29,7 +29,7 @@ const char* ScopeModeName(ScopeMode m) {
 const char* FilterTypeName(FilterType f) {
   return f == FilterType::kFirstOrder ? "first_order" : "butterworth2";
 }
-const char* LoadModelName(LoadModel m) { return m == LoadModel::kGeneral ? "general" : "vertical"; }
+const char* ExternalLoadName(ExternalLoad m) { return m == ExternalLoad::kGeneral ? "general" : "vertical"; }
 
 EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
                                     const std::string& estimator, unsigned sections) {
@@ -124,8 +124,8 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
     LoadSensingParams& ls = p.load_sensing;
     if (l.has("friction")) ls.friction_model = l.getChoice("friction", {"model", "none"}) == "model";
     if (l.has("load")) {
-      ls.load = l.getChoice("load", {"general", "vertical"}) == "general" ? LoadModel::kGeneral
-                                                                          : LoadModel::kVertical;
+      ls.load = l.getChoice("load", {"general", "vertical"}) == "general" ? ExternalLoad::kGeneral
+                                                                          : ExternalLoad::kVertical;
     }
     if (l.has("dynamics")) ls.dynamics = l.getChoice("dynamics", {"motion", "static"}) == "motion";
     if (l.has("filter")) {

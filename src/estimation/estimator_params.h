@@ -45,13 +45,13 @@ struct KalmanParams {
 
 // load_sensing (docs/estimators.md, "Load sensing"): the external wrench on the bucket from the
 // cylinder pressures.
-enum class LoadModel {
+enum class ExternalLoad {
   kGeneral,   // any planar wrench on the bucket (Fx, Fz, M): three unknowns, three cylinders
   kVertical,  // a vertical force only (a payload's weight): weighted least squares
 };
 struct LoadSensingParams {
   bool friction_model = true;  // subtract the model file's seal friction at the stroke rate
-  LoadModel load = LoadModel::kGeneral;
+  ExternalLoad load = ExternalLoad::kGeneral;
   bool dynamics = true;        // true: accelerations from the measured motion; false: static
   bool filter_enabled = false;  // low-pass the sensed external wrench (the correction mode)
   FilterType filter = FilterType::kButterworth2;
@@ -102,6 +102,6 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
 const char* AccelSourceName(AccelSource s);
 const char* ScopeModeName(ScopeMode m);
 const char* FilterTypeName(FilterType f);
-const char* LoadModelName(LoadModel m);
+const char* ExternalLoadName(ExternalLoad m);
 
 }  // namespace tiplab

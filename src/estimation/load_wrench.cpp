@@ -80,13 +80,13 @@ Eigen::Vector3d AttachmentLoad::modelGeneralizedForces(const MassKinematics& mk,
   return q;
 }
 
-bool AttachmentLoad::solve(const MechanismState& s, const Eigen::Vector3d& q_ext, LoadModel model,
+bool AttachmentLoad::solve(const MechanismState& s, const Eigen::Vector3d& q_ext, ExternalLoad model,
                            double min_sine, PlanarWrench* out) const {
   Eigen::Vector2d p[3];
   pivots(s, p);
   const Eigen::Vector2d boom = p[1] - p[0], arm = p[2] - p[1];
   const double det = Cross(boom, arm);
-  if (model == LoadModel::kGeneral && std::abs(det) >= min_sine * boom.norm() * arm.norm()) {
+  if (model == ExternalLoad::kGeneral && std::abs(det) >= min_sine * boom.norm() * arm.norm()) {
     // Rows j - (j+1) eliminate m0: (z_j - z_{j+1}) fx - (x_j - x_{j+1}) fz = Q_j - Q_{j+1}.
     //   [-boom.z  boom.x] [fx]   [Q_A - Q_B]
     //   [-arm.z   arm.x ] [fz] = [Q_B - Q_C]     determinant = boom x arm.

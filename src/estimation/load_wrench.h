@@ -55,7 +55,7 @@ class AttachmentLoad {
   // |sin(angle A1B3, B3C4)| < min_sine it falls back to kVertical: fx = 0, (fz, m0) by least
   // squares with row weights 1 / (|dL_j/dq_j| sqrt(A_cap^2 + A_rod^2)) (equal pressure noise on
   // every transducer). Returns false only for a degenerate pose.
-  bool solve(const MechanismState& s, const Eigen::Vector3d& q_ext, LoadModel model,
+  bool solve(const MechanismState& s, const Eigen::Vector3d& q_ext, ExternalLoad model,
              double min_sine, PlanarWrench* out) const;
   // The joint pivots in S's side plane at s: A1, B3, C4.
   void pivots(const MechanismState& s, Eigen::Vector2d p[3]) const;
