@@ -56,6 +56,12 @@ struct Fixture {
         r.imus[k].specific_force = Eigen::Vector3d(rng.normal(0, 0.01), 0, 9.80665);
         r.imus[k].angular_rate = Eigen::Vector3d(rng.normal(0, 0.002), wy[k], 0.3 * std::cos(t));
       }
+      // Cap and rod pressures of the order that holds the scale model (30 / 10 bar, 0.5 bar noise).
+      r.has_pressures = true;
+      for (int k = 0; k < 3; ++k) {
+        r.pressure_cap[k] = 3.0e6 + rng.normal(0, 5.0e4);
+        r.pressure_rod[k] = 1.0e6 + rng.normal(0, 5.0e4);
+      }
       realistic.push_back(r);
     }
   }
@@ -102,6 +108,28 @@ void BM_UpdateRealistic(benchmark::State& state, std::string name, bool fused) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK_CAPTURE(BM_UpdateRealistic, sczmp, std::string("sczmp"), false);
+
+// The load-sensing estimator on the realistic stream with its pressures: static (no
+// accelerations) and with the measured motion and the wrench filter.
+void BM_LoadSensing(benchmark::State& state, bool dynamics) {
+  const Fixture& f = TheFixture();
+  EstimatorParams p;
+  p.load_sensing.dynamics = dynamics;
+  p.load_sensing.filter_enabled = dynamics;
+  auto est = MakeEstimator("load_sensing", p, f.kin);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Estimate e = est->update(f.realistic[i]);
+    benchmark::DoNotOptimize(e);
+    if (++i == f.realistic.size()) {
+      i = 0;
+      est->reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_LoadSensing, static, false);
+BENCHMARK_CAPTURE(BM_LoadSensing, motion_filtered, true);
 BENCHMARK_CAPTURE(BM_UpdateRealistic, kalman_zmp_fused, std::string("kalman_zmp"), true);
 
 BENCHMARK_CAPTURE(BM_Update, cog, std::string("cog"), AccelSource::kDifferentiate);
