@@ -10,6 +10,7 @@
 #include "../dynamics/dynamics_test_util.h"
 #include "dynamics/simulate.h"
 #include "estimation/estimator_factory.h"
+#include "estimation/load_sensing_estimator.h"
 #include "estimation/point_mass_zmp.h"
 #include "sensors/sensor_model.h"
 
@@ -156,6 +157,68 @@ TEST(LoadSensingVsTruth, StaticPayloadIsSensedAndTheKinematicEstimatorsMissItsMo
                 1e3 * mean, 1e3 * se, 1e3 * shift);
     EXPECT_NEAR(mean, shift, 3 * se + 0.5e-3 + 0.05 * shift) << name;
   }
+}
+
+// The dynamic terms: with no load on the attachment, in motion (kinematic drive, the truth's
+// cylinder forces as pressures through the areas, exact joint accelerations), the inverse
+// dynamics with the measured motion explains the cylinder forces: the sensed wrench is a small
+// fraction of what the static inverse dynamics leaves (the attachment's own inertial forces).
+TEST(LoadSensingVsTruth, InMotionTheDynamicTermsExplainTheCylinderForces) {
+  const ExcavatorModel m = testing::BundledModel("paper_scale");
+  const std::string cmd =
+      "    boom: {type: sinusoid, amplitude: 0.075, frequency: 1.5, phase_deg: 0}\n"
+      "    arm: {type: sinusoid, amplitude: 0.060, frequency: 1.5, phase_deg: 0}\n"
+      "    bucket: {type: sinusoid, amplitude: 0.0125, frequency: 1.5, phase_deg: 0}\n";
+  const Scenario sc = testing::ParseScenario(
+      testing::ScenarioText("kinematic", "[0.020, 0.025, 0.020]", 1.5, 1.0, 1000, 1e-7, cmd), m);
+  const ExcavatorSystem sys(m, sc);
+  const SimulationResult res = Simulate(sys);
+  ASSERT_TRUE(res.ok) << res.failure;
+  SensorConfig c;
+  c.sample_rate = 200;
+  auto samples = SampleSensors(res.records, 1000, c, 1);
+  const std::size_t stride = TruthStride(1000, c);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    // The realistic set's reading of a drive without hydraulics, without noise.
+    SensorSample& s = samples[k];
+    s.has_pressures = true;
+    for (int i = 0; i < 3; ++i) {
+      const double f = res.records[k * stride].cylinders[i].force;
+      s.pressure_cap[i] = f > 0 ? f / m.cylinders[i].area_cap() : 0.0;
+      s.pressure_rod[i] = f < 0 ? -f / m.cylinders[i].area_rod() : 0.0;
+    }
+  }
+  const ExcavatorKinematics kin(m);
+  double sq[2] = {0, 0};
+  int n = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::string yaml = std::string("accel_source: measured\nrotational_inertia: true\n"
+                                         "load_sensing: {friction: none, dynamics: ") +
+                             (pass == 0 ? "motion" : "static") + "}";
+    const EstimatorParams p =
+        ReadParamsFor("load_sensing", ParseYamlString(yaml, "p.yaml").asMap(), 1.0 / 200);
+    auto est = MakeEstimator("load_sensing", p, kin);
+    const auto* ls = dynamic_cast<const LoadSensingEstimator*>(est.get());
+    ASSERT_NE(ls, nullptr);
+    n = 0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      ASSERT_TRUE(est->update(samples[k]).valid);
+      if (samples[k].time < 0.1) continue;
+      const PlanarWrench& w = ls->lastWrench();
+      sq[pass] += w.fx * w.fx + w.fz * w.fz;
+      ++n;
+    }
+  }
+  const double rms_motion = std::sqrt(sq[0] / n), rms_static = std::sqrt(sq[1] / n);
+  std::printf("sensed |F| with no load, RMS: %.3f N (motion), %.3f N (static); attachment "
+              "weight %.1f N\n", rms_motion, rms_static,
+              kStandardGravity * (m.boom.mass + m.arm.mass + m.bucket.mass + m.rocker.mass +
+                                  m.link.mass));
+  // The static inverse dynamics leaves the attachment's inertial force (here above 1 N); the
+  // dynamic terms remove at least 80 % of it (what stays: the base's rocking, which the
+  // estimator's fixed base does not model).
+  ASSERT_GT(rms_static, 1.0);
+  EXPECT_LT(rms_motion, 0.2 * rms_static);
 }
 
 }  // namespace
