@@ -53,10 +53,17 @@ TEST(EstimatorAllocation, UpdateNeverAllocates) {
       auto est = MakeEstimator(name, p, kin);
       const long before = g_allocations.load();
       double sink = 0;
-      for (const auto& s : stream) sink += est->update(s.sample).point.x();
+      long valid = 0;
+      for (const auto& s : stream) {
+        const Estimate e = est->update(s.sample);
+        sink += e.point.x();
+        valid += e.valid ? 1 : 0;
+      }
       est->reset();
       sink += est->update(stream.front().sample).point.x();
       EXPECT_EQ(g_allocations.load() - before, 0) << name << " " << AccelSourceName(src);
+      // The valid path was the one measured.
+      EXPECT_GT(valid, static_cast<long>(stream.size() / 2)) << name;
       EXPECT_TRUE(std::isfinite(sink));
     }
   }

@@ -6,6 +6,7 @@
 #include "estimation/estimator_factory.h"
 #include "estimation/point_mass_zmp.h"
 #include "estimation_test_support.h"
+#include "sample_stream.h"
 
 namespace tiplab {
 namespace {
@@ -54,6 +55,8 @@ TEST(Estimators, AtRestEveryEstimatorEqualsTheCog) {
         const auto joints = kin.jointsFromCylinders(c);
         ASSERT_TRUE(joints.ok()) << joints.reason;
         const Eigen::Vector3d com = kin.centreOfMass(joints.value, s.swing);
+        // The pressures that hold the pose (load_sensing reads them; the others ignore them).
+        testing_support::SetInverseDynamicsPressures(kin, joints.value, s.swing, &s);
         for (const auto& [name, params] : AllConfigurations()) {
           auto est = MakeEstimator(name, params, kin);
           Estimate e;
@@ -62,8 +65,11 @@ TEST(Estimators, AtRestEveryEstimatorEqualsTheCog) {
             e = est->update(s);
           }
           ASSERT_TRUE(e.valid) << name;
-          EXPECT_NEAR(e.point.x(), com.x(), kRestTol) << model.name << " " << name;
-          EXPECT_NEAR(e.point.y(), com.y(), kRestTol) << model.name << " " << name;
+          // load_sensing goes through the pressures, areas and a wrench solve (forces of up to
+          // 1e6 N on the full-size machine): round-off of 1e-10 m.
+          const double tol = name == "load_sensing" ? 1e-10 : kRestTol;
+          EXPECT_NEAR(e.point.x(), com.x(), tol) << model.name << " " << name;
+          EXPECT_NEAR(e.point.y(), com.y(), tol) << model.name << " " << name;
         }
       }
     }

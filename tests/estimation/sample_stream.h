@@ -24,6 +24,14 @@ struct StreamPoint {
   Eigen::Vector2d true_zmp;  // exact point-mass ZMP with the links' I alpha (noise-free)
 };
 
+// Cap and rod pressures (noise-free, one chamber loaded) of the cylinder forces that drive the
+// mechanism state s with the swing: the exact inverse dynamics of the model (point masses and the
+// links' I alpha, level fixed base) by virtual work with the kinematics' mass-centre Jacobians,
+// F_j = Q_j / (dL_j/dq_j). Sets has_pressures.
+void SetInverseDynamicsPressures(const ExcavatorKinematics& kin, const MechanismState& s,
+                                 const SwingState& swing, SensorSample* sample);
+
+// The stream's samples carry these pressures too (load_sensing reads them).
 std::vector<StreamPoint> MakeNoisyStream(const ExcavatorKinematics& kin,
                                          const StrokeTrajectory& traj, const StreamConfig& cfg);
 
