@@ -11,7 +11,7 @@
 #include "estimation/estimator_factory.h"
 #include "estimation/mass_kinematics.h"
 #include "estimation/stability_measures.h"
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 #include "estimation/point_mass_zmp.h"
 #include "model/model_loader.h"
 

@@ -3,10 +3,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tiplab_add_test(NAME LABEL SOURCES...)
+# tiplab_add_test(NAME LABEL SOURCES... [LINK LIBRARIES...]): linked to all of tiplab unless
+# LINK names the layers (a test of a Simbody-free layer links without Simbody: it proves the
+# layer needs none).
 function(tiplab_add_test name label)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tiplab GTest::gtest_main GTest::gmock tiplab_warnings)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LINK")
+  if(NOT arg_LINK)
+    set(arg_LINK tiplab)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${arg_LINK} GTest::gtest_main GTest::gmock tiplab_warnings)
   set_property(TARGET ${name} PROPERTY TIMEOUT 600)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -15,15 +21,18 @@ function(tiplab_add_test name label)
 endfunction()
 
 tiplab_add_test(common_tests quick
-  common/yaml_reader_test.cpp)
+  common/yaml_reader_test.cpp
+  LINK tiplab_common)
 tiplab_add_test(model_tests quick
   model/support_test.cpp
   model/model_loader_test.cpp
-  model/model_checks_test.cpp)
+  model/model_checks_test.cpp
+  LINK tiplab_model_loader)
 tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp
   kinematics/bucket_linkage_test.cpp
-  kinematics/excavator_kinematics_test.cpp)
+  kinematics/excavator_kinematics_test.cpp
+  LINK tiplab_model_loader)
 tiplab_add_test(drive_tests quick
   dynamics/cylinder_drive_test.cpp)
 # The loader tests run the built `tiplab check`.
@@ -40,10 +49,13 @@ tiplab_add_test(dynamics_unit_tests quick
   dynamics/tip_events_test.cpp
   dynamics/scenario_checks_test.cpp
   dynamics/track_contact_test.cpp)
+# The estimators link without Simbody (and without dynamics/): only their layer, the sensors'
+# noise that makes the test streams, and the model loader.
+set(estimation_test_libs tiplab_estimation tiplab_sensors tiplab_model_loader)
 tiplab_add_test(estimation_filter_tests quick
-  estimation/noise_test.cpp
   estimation/filters_test.cpp
-  estimation/differentiator_test.cpp)
+  estimation/differentiator_test.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(estimation_tests quick
   estimation/estimators_test.cpp
   estimation/sczmp_test.cpp
@@ -54,10 +66,12 @@ tiplab_add_test(estimation_tests quick
   estimation/warning_logic_test.cpp
   estimation/attitude_filter_test.cpp
   estimation/mass_kinematics_test.cpp
-  estimation/sample_stream.cpp)
+  estimation/sample_stream.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp
-  estimation/sample_stream.cpp)
+  estimation/sample_stream.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(experiment_unit_tests quick
   experiments/metrics_test.cpp)
 # The runner tests drive the built tiplab program.
@@ -118,6 +132,7 @@ tiplab_add_test(analysis_truth_tests full
 add_dependencies(analysis_truth_tests tiplab_cli)
 target_include_directories(analysis_truth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 tiplab_add_test(sensors_tests quick
+  sensors/noise_test.cpp
   sensors/sensor_model_test.cpp
   sensors/realistic_sensors_test.cpp)
 tiplab_add_test(experiment_protocol_tests full
@@ -138,3 +153,19 @@ tiplab_add_test(cli_robustness_tests quick cli/cli_robustness_test.cpp)
 add_dependencies(cli_robustness_tests tiplab_cli)
 tiplab_add_test(input_fuzz_tests quick experiments/input_fuzz_test.cpp)
 tiplab_add_test(case_file_tests quick experiments/case_file_test.cpp common/files_test.cpp)
+
+# The layering (src/layers.cmake): every include of src/ is allowed by the table, and the check
+# does fail on a file that includes Simbody, dynamics/ and sensors/ from estimation/.
+add_test(NAME Layering.IncludesFollowTheLayers
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+set_tests_properties(Layering.IncludesFollowTheLayers PROPERTIES LABELS quick
+  PASS_REGULAR_EXPRESSION "includes checked, none forbidden")
+add_test(NAME Layering.CheckFailsOnForbiddenIncludes
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+          -DEXTRA=${CMAKE_CURRENT_SOURCE_DIR}/layering/data/forbidden_includes.cpp
+          -DEXTRA_AS=estimation/forbidden_includes.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+set_tests_properties(Layering.CheckFailsOnForbiddenIncludes PROPERTIES LABELS quick
+  PASS_REGULAR_EXPRESSION "forbidden_includes.cpp:2: includes Simbody.h: Simbody in layer 'estimation'.*:3: includes dynamics/simulate.h: layer 'estimation' may not use layer 'dynamics'.*:4: includes sensors/noise.h: layer 'estimation' may not use layer 'sensors'.*3 forbidden include")
+

@@ -1,4 +1,4 @@
-target_sources(tiplab PRIVATE
+target_sources(tiplab_analysis PRIVATE
   analysis/lift_chart.cpp
   analysis/lift_chart_report.cpp
   analysis/machine_pose.cpp

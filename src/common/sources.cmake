@@ -1,4 +1,4 @@
-target_sources(tiplab PRIVATE
+target_sources(tiplab_common PRIVATE
   common/files.cpp
   common/input_error.cpp
   common/interrupt.cpp

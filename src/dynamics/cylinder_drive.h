@@ -19,17 +19,11 @@
 
 #include "dynamics/scenario.h"
 #include "kinematics/excavator_kinematics.h"
+#include "truth/truth_record.h"
 
 namespace tiplab {
 
-// One cylinder as the dynamics sees it.
-struct CylinderReading {
-  double length = 0, rate = 0;  // pin-to-pin [m, m/s]
-  double stroke_ref = 0;        // commanded stroke, from length_min [m]
-  double force = 0;             // along the cylinder, extension positive [N]
-  double p1 = 0, p2 = 0, spool = 0;  // hydraulic drive only
-  double stroke_filtered = 0;   // servo drive only: the filtered reference it tracks [m]
-};
+// CylinderReading (one cylinder as the dynamics sees it) is plain data in truth/truth_record.h.
 
 // What a drive is built from.
 struct DriveSetup {

@@ -69,10 +69,7 @@ class ExcavatorSystem {
   double constraintError(const SimTK::State& s) const;
   // Joint coordinates of boom, arm, bucket, rocker (relative to arm) and link (relative to
   // rocker), and the swing angle.
-  struct Joints {
-    std::array<double, 5> q{}, qd{}, qdd{};
-    double swing = 0, swing_rate = 0, swing_accel = 0;
-  };
+  using Joints = JointState;  // plain data, truth/truth_record.h
   Joints readJoints(const SimTK::State& s) const;
 
   class ContactForceImpl;  // defined in the .cpp

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "dynamics/excavator_system.h"
-#include "dynamics/tip_events.h"
+#include "truth/tip_events.h"
 #include "dynamics/truth_record.h"
 
 namespace tiplab {
@@ -34,7 +34,7 @@ struct SimulationResult {
   bool ok = true;
   std::string failure;   // reason when !ok ("at t = ... s: ...")
   double tipover_time = -1;  // time the tilt passed the scenario's stop_tilt [s]; -1 never
-  TipEvents events;          // found over the records (dynamics/tip_events.h)
+  TipEvents events;          // found over the records (truth/tip_events.h)
 };
 
 // How a caller steers a run: whether records are kept in memory (a streaming caller needs

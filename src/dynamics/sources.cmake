@@ -1,5 +1,5 @@
 # Simbody ground truth. Every unit here includes Simbody: never compile it with NDEBUG.
-target_sources(tiplab PRIVATE
+target_sources(tiplab_dynamics PRIVATE
   dynamics/contact_law.cpp
   dynamics/cvode_adapter.cpp
   dynamics/cylinder_drive.cpp
@@ -17,11 +17,7 @@ target_sources(tiplab PRIVATE
   dynamics/servo_drive.cpp
   dynamics/simulate.cpp
   dynamics/stroke_command.cpp
-  dynamics/tip_events.cpp
   dynamics/track_contact.cpp
   dynamics/track_friction.cpp
   dynamics/truth_record.cpp
 )
-# tiplab_sundials (CVODE for integrator.method: cvode) is symbol-isolated from Simbody
-# (src/sundials/CMakeLists.txt), so the link order of the two does not matter.
-target_link_libraries(tiplab PUBLIC tiplab_simbody tiplab_sundials)

@@ -1,80 +1,18 @@
-// One record of the ground truth at an output time (docs/ground-truth.md is the data
-// dictionary of its CSV form). Frames (docs/notation.md): G is the ground plane's frame (z normal
-// to the plane; Simbody's Ground); the fields suffixed _W and the per-body positions are
-// expressed in G (on level ground G = W). W is the gravity-aligned world frame: the IMU
-// quantities (`imu`, `upper_*`) are relative to W, so a slope is visible to them. U the
-// undercarriage. "CoP" is the centre of pressure of all contact forces, normal and friction, on
-// the plane z_G = 0; "ZMP" the same point computed from the motion of every body.
+// Measuring the ground truth of a Simbody state into a TruthRecord (the plain record is
+// truth/truth_record.h, with its frames), and the record's CSV form (docs/ground-truth.md is the
+// data dictionary).
 #pragma once
 
-#include <array>
 #include <string>
-#include <vector>
-
-#include <Eigen/Dense>
 
 #include "dynamics/excavator_system.h"
-#include "dynamics/tip_events.h"
+#include "truth/tip_events.h"
+#include "truth/truth_record.h"
 
 namespace tiplab {
 
-// The bodies that carry an IMU in the truth (docs/notation.md letters U, S, B, A).
-enum class ImuSite { kUndercarriage = 0, kUpper, kBoom, kArm };
-constexpr int kNumImuSites = 4;
+// The body that carries the IMU of a site.
 BodyIndex BodyOfImu(ImuSite site);
-
-// What an ideal IMU at a body X's mass centre, axes X's, reads (before any sensor error).
-struct ImuTruth {
-  Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();  // f_X = R_XW (a_WXcm - g), in X [m/s^2]
-  Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();    // w_WX expressed in X [rad/s]
-  // Attitude of X relative to the gravity-aligned W, R_WX = Rz(yaw) Ry(pitch) Rx(roll) [rad],
-  // and the angle rates [rad/s]; includes the ground slope.
-  double roll = 0, pitch = 0, roll_rate = 0, pitch_rate = 0;
-};
-
-struct TruthRecord {
-  double t = 0;
-  Eigen::Vector2d cop_W = Eigen::Vector2d::Zero();   // contact CoP on the plane [m]
-  Eigen::Vector2d cop_U = Eigen::Vector2d::Zero();   // the CoP in U's (x, y) [m]
-  Eigen::Vector2d zmp_W = Eigen::Vector2d::Zero();   // ZMP from the full dynamics [m]
-  Eigen::Vector3d contact_force_W = Eigen::Vector3d::Zero();  // total contact force [N]
-  double normal_right = 0, normal_left = 0;         // normal load per track [N]
-  int points_in_contact = 0;
-  int first_loaded_row = -1, last_loaded_row = -1;  // rows 0 (rear) .. n-1 (front); -1: none
-  bool rear_edge_loaded = false, front_edge_loaded = false;
-  // The whole normal load on one end row (front, rear) or on one track's outer line of points
-  // (left, right): the CoP is on that edge of the support rectangle. kNone otherwise.
-  SupportEdge edge_load = SupportEdge::kNone;
-  Eigen::Vector3d u_origin_W = Eigen::Vector3d::Zero();  // [m]
-  // U's attitude relative to the ground plane G as R_GU = Rz(yaw) Ry(pitch) Rx(roll) (the IMU
-  // convention of estimation/sensor_sample.h) [rad]; positive pitch lowers the front. This is
-  // the machine's tilt on its ground (tip-over detection); an IMU on U reads imu[kUndercarriage],
-  // which adds the slope.
-  double pitch = 0, roll = 0, yaw = 0;
-  double roll_rate = 0, pitch_rate = 0, yaw_rate = 0;  // their time derivatives [rad/s]
-  // The upper structure S as an IMU on S reads it: attitude of S relative to W (slope included)
-  // in the same convention, its rates, and S's angular velocity about its own z (gyro yaw rate).
-  double upper_roll = 0, upper_pitch = 0, upper_roll_rate = 0, upper_pitch_rate = 0;
-  double upper_yaw_rate = 0;
-  std::array<Eigen::Vector3d, kNumBodies> com_p, com_v, com_a;  // per body, in G
-  std::array<ImuTruth, kNumImuSites> imu;  // by ImuSite (not in the CSV)
-  ExcavatorSystem::Joints joints;
-  std::array<CylinderReading, 3> cylinders;
-  double kinetic_energy = 0, potential_energy = 0;  // gravity + ground elastic [J]
-  double constraint_error = 0;                      // max |loop-closure error| [m]
-  // External loads (scenario point_loads): total force and its moment about W's origin [N, N m].
-  Eigen::Vector3d external_force_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d external_moment_W = Eigen::Vector3d::Zero();
-  double newton_residual = 0;  // |sum f_contact + M g + f_external - sum m a_com| [N]
-  Eigen::Vector3d com_W = Eigen::Vector3d::Zero();  // mass centre of the whole machine [m]
-  // Energy stability margin (tip_events.h) about the edge of the support rectangle where it is
-  // least, as a height [m]; negative past the point of no return. esm_dynamic: the same less
-  // the kinetic energy of rotation about that edge, while rotating outward, over M |g|: the
-  // machine rotating rigidly with U's angular velocity about the edge (an approximation: the
-  // links' own motion about the edge is not counted).
-  double esm = 0, esm_dynamic = 0;
-  SupportEdge esm_edge = SupportEdge::kNone;
-};
 
 // Measures a state realized to Stage::Acceleration.
 TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s);

@@ -1,4 +1,4 @@
-target_sources(tiplab PRIVATE
+target_sources(tiplab_estimation PRIVATE
   estimation/attitude_filter.cpp
   estimation/cog_estimator.cpp
   estimation/differentiator.cpp
@@ -10,7 +10,6 @@ target_sources(tiplab PRIVATE
   estimation/kalman_zmp_estimator.cpp
   estimation/mass_kinematics.cpp
   estimation/motion_from_sensors.cpp
-  estimation/noise.cpp
   estimation/point_mass_zmp.cpp
   estimation/sczmp_compensator.cpp
   estimation/sczmp_estimator.cpp

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/truth_record.h"
+#include "truth/truth_record.h"
 #include "experiments/case_inputs.h"
 #include "experiments/experiment.h"
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "estimation/estimator_factory.h"
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 #include "experiments/output_files.h"
 #include "experiments/yaml_edit.h"
 #include "common/yaml_reader.h"

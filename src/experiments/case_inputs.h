@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dynamics/scenario.h"
-#include "dynamics/tip_events.h"
+#include "truth/tip_events.h"
 #include "estimation/estimator_params.h"
 #include "sensors/sensor_model.h"
 #include "common/yaml_reader.h"

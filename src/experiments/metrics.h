@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/tip_events.h"
-#include "dynamics/truth_record.h"
+#include "truth/tip_events.h"
+#include "truth/truth_record.h"
 #include "estimation/sensor_sample.h"
 #include "experiments/case_inputs.h"
 

@@ -1,4 +1,4 @@
-target_sources(tiplab PRIVATE
+target_sources(tiplab_experiments PRIVATE
   experiments/case_data.cpp
   experiments/case_inputs.cpp
   experiments/case_file.cpp

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 #include "sensors/sensor_model.h"
 
 namespace tiplab {

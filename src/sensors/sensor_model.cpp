@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 
 namespace tiplab {
 

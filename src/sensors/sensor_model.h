@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "common/yaml_reader.h"
-#include "dynamics/truth_record.h"
+#include "truth/truth_record.h"
 #include "estimation/sensor_sample.h"
 
 namespace tiplab {

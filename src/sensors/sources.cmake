@@ -1,4 +1,5 @@
-target_sources(tiplab PRIVATE
+target_sources(tiplab_sensors PRIVATE
+  sensors/noise.cpp
   sensors/realistic_sensors.cpp
   sensors/sensor_model.cpp
 )

@@ -1,6 +1,6 @@
 // Tip-over events and the energy stability margin: closed forms, an explicit rotation about
 // the edge, and event times on hand-built records.
-#include "dynamics/tip_events.h"
+#include "truth/tip_events.h"
 
 #include <gtest/gtest.h>
 

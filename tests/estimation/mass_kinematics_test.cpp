@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 #include "estimation_test_support.h"
 
 namespace tiplab {

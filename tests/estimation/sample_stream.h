@@ -1,11 +1,11 @@
 // A noisy sensor stream for tests and benchmarks: the sinusoidal strokes of
 // estimation_test_support.h, exact joint accelerations with Gaussian noise added (the paper's
-// disturbance), lengths with Gaussian noise, portable noise (estimation/noise.h).
+// disturbance), lengths with Gaussian noise, portable noise (sensors/noise.h).
 #pragma once
 
 #include <vector>
 
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 #include "estimation_test_support.h"
 
 namespace tiplab {

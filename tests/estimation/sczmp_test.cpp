@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "estimation/error_scope.h"
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 #include "estimation/point_mass_zmp.h"
 #include "estimation/sczmp_compensator.h"
 #include "estimation_test_support.h"

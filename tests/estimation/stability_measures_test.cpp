@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 
 namespace tiplab {
 namespace {

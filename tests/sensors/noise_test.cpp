@@ -1,4 +1,4 @@
-#include "estimation/noise.h"
+#include "sensors/noise.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-#include "dynamics/tip_events.h"
+#include "truth/tip_events.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "dynamics/truth_record.h"
+#include "truth/truth_record.h"
 
 namespace tiplab {
 
