@@ -84,4 +84,18 @@ add_executable(tiplab_cli)
 include(cli/sources.cmake)
 set_target_properties(tiplab_cli PROPERTIES OUTPUT_NAME tiplab
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(tiplab_cli PRIVATE tiplab tiplab_validation CLI11::CLI11 tiplab_warnings)
+target_link_libraries(tiplab_cli PRIVATE tiplab tiplab_validation CLI11::CLI11 tiplab_warnings
+  ${CMAKE_DL_LIBS})
+# Estimator plug-ins (tiplab run --plugin) call into the program: it exports its symbols.
+set_target_properties(tiplab_cli PROPERTIES ENABLE_EXPORTS ON)
+
+# tiplab::plugin: what an estimator plug-in (a MODULE library, estimation/plugin.h) builds
+# with: the headers, no libraries (their code is the program's).
+add_library(tiplab_plugin INTERFACE)
+set_target_properties(tiplab_plugin PROPERTIES EXPORT_NAME plugin)
+target_include_directories(tiplab_plugin INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/tiplab>)
+target_link_libraries(tiplab_plugin INTERFACE Eigen3::Eigen)
+
+# cmake --install: libraries, headers, the program and the CMake package.
+include(${PROJECT_SOURCE_DIR}/cmake/Install.cmake)

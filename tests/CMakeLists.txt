@@ -72,6 +72,9 @@ tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp
   estimation/sample_stream.cpp
   LINK ${estimation_test_libs})
+tiplab_add_test(estimation_registry_tests quick
+  estimation/estimator_registry_test.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(experiment_unit_tests quick
   experiments/metrics_test.cpp)
 # The runner tests drive the built tiplab program.
@@ -151,6 +154,30 @@ target_link_libraries(validation_excavator_tests PRIVATE tiplab_validation)
 # signals, concurrent runs, damaged results, messages.
 tiplab_add_test(cli_robustness_tests quick cli/cli_robustness_test.cpp)
 add_dependencies(cli_robustness_tests tiplab_cli)
+# Estimator plug-ins (tiplab run --plugin): modules built against the headers only
+# (tiplab_plugin), loaded by the built program.
+function(tiplab_test_plugin name source estimator)
+  add_library(${name} MODULE cli/plugins/${source})
+  target_link_libraries(${name} PRIVATE tiplab_plugin tiplab_warnings)
+  target_compile_definitions(${name} PRIVATE PLUGIN_ESTIMATOR_NAME="${estimator}")
+endfunction()
+tiplab_test_plugin(test_good_plugin good_plugin.cpp plugin_cog)
+tiplab_test_plugin(test_duplicate_plugin good_plugin.cpp cog)
+tiplab_test_plugin(test_wrong_version_plugin wrong_version_plugin.cpp -)
+tiplab_test_plugin(test_not_a_plugin not_a_plugin.cpp -)
+tiplab_add_test(plugin_tests quick cli/plugin_test.cpp LINK nlohmann_json::nlohmann_json)
+add_dependencies(plugin_tests tiplab_cli test_good_plugin test_duplicate_plugin
+  test_wrong_version_plugin test_not_a_plugin)
+target_compile_definitions(plugin_tests PRIVATE
+  TIPLAB_GOOD_PLUGIN="$<TARGET_FILE:test_good_plugin>"
+  TIPLAB_DUPLICATE_PLUGIN="$<TARGET_FILE:test_duplicate_plugin>"
+  TIPLAB_WRONG_VERSION_PLUGIN="$<TARGET_FILE:test_wrong_version_plugin>"
+  TIPLAB_NOT_A_PLUGIN="$<TARGET_FILE:test_not_a_plugin>")
+
+# tiplab sensors / score: estimators outside tiplab through CSV.
+tiplab_add_test(external_estimator_tests quick experiments/external_estimator_test.cpp)
+add_dependencies(external_estimator_tests tiplab_cli)
+
 tiplab_add_test(input_fuzz_tests quick experiments/input_fuzz_test.cpp)
 tiplab_add_test(case_file_tests quick experiments/case_file_test.cpp common/files_test.cpp)
 
@@ -169,3 +196,10 @@ add_test(NAME Layering.CheckFailsOnForbiddenIncludes
 set_tests_properties(Layering.CheckFailsOnForbiddenIncludes PROPERTIES LABELS quick
   PASS_REGULAR_EXPRESSION "forbidden_includes.cpp:2: includes Simbody.h: Simbody in layer 'estimation'.*:3: includes dynamics/simulate.h: layer 'estimation' may not use layer 'dynamics'.*:4: includes sensors/noise.h: layer 'estimation' may not use layer 'sensors'.*3 forbidden include")
 
+# The installed package (issue 16 item 1): `cmake --install` into a temporary prefix, then
+# examples/custom_estimator configured, built (Release) and run against it as an outside project.
+add_test(NAME Install.CustomEstimatorBuildsAgainstTheStagedInstall
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/custom_estimator_test.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.CustomEstimatorBuildsAgainstTheStagedInstall PROPERTIES
+  LABELS full TIMEOUT 900)

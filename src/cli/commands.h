@@ -20,5 +20,7 @@ Action AddLiftChartCommand(CLI::App& app);
 Action AddAnimateCommand(CLI::App& app);
 Action AddTuneCommand(CLI::App& app);
 Action AddTradeoffCommand(CLI::App& app);
+Action AddSensorsCommand(CLI::App& app);
+Action AddScoreCommand(CLI::App& app);
 
 }  // namespace tiplab::cli

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/plugin_loader.h"
 #include "common/input_error.h"
 #include "experiments/experiment.h"
 #include "experiments/report.h"
@@ -44,9 +45,14 @@ Action AddRunCommand(CLI::App& app) {
     std::string file, out, shard = "0/1";
     int threads = 0;  // 0: not given (all cores)
     bool no_plots = false, quiet = false;
+    std::vector<std::string> plugins;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("experiment", o->file, "experiment file (YAML)")->required();
+  cmd->add_option("--plugin", o->plugins,
+                  "estimator plug-in to load first (shared module, estimation/plugin.h); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--out", o->out, "results folder")->required();
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
@@ -57,6 +63,10 @@ Action AddRunCommand(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     try {
       if (o->out.empty()) throw InputError(SourceLocation{}, "--out", "must not be empty");
+      for (const std::string& p : o->plugins) {
+        const std::string names = LoadPlugin(p);
+        if (!o->quiet) std::cout << "plugin " << p << ": " << names << "\n";
+      }
       const ExperimentSpec e = LoadExperiment(o->file);
       for (const std::string& w : ModelWarnings(LoadModel(e.model_file))) {
         std::cerr << "warning: " << w << "\n";

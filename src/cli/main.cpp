@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   actions.push_back(tiplab::cli::AddAnimateCommand(app));
   actions.push_back(tiplab::cli::AddTuneCommand(app));
   actions.push_back(tiplab::cli::AddTradeoffCommand(app));
+  actions.push_back(tiplab::cli::AddSensorsCommand(app));
+  actions.push_back(tiplab::cli::AddScoreCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,5 +7,7 @@ target_sources(tiplab_cli PRIVATE
   cli/validate_command.cpp
   cli/liftchart_command.cpp
   cli/animate_command.cpp
+  cli/plugin_loader.cpp
+  cli/external_commands.cpp
 )
 

@@ -1,6 +1,7 @@
 #include "estimation/estimator_factory.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "estimation/cog_estimator.h"
 #include "estimation/kalman_zmp_estimator.h"
@@ -38,9 +39,11 @@ TunableParam DifferentiationTunable() {
            "{method: savitzky_golay, window: 25, order: 2}"}};
 }
 
-const std::vector<EstimatorEntry>& EstimatorRegistry() {
+namespace {
+
+std::deque<EstimatorEntry>& MutableRegistry() {
   // One line per estimator.
-  static const std::vector<EstimatorEntry> registry = {
+  static std::deque<EstimatorEntry> registry = {
       Entry<CogEstimator>("cog"),
       Entry<ZmpEstimator>("zmp"),
       Entry<SczmpEstimator>("sczmp"),
@@ -49,13 +52,42 @@ const std::vector<EstimatorEntry>& EstimatorRegistry() {
   return registry;
 }
 
-const std::vector<std::string>& EstimatorNames() {
-  static const std::vector<std::string> names = [] {
+std::vector<std::string>& MutableNames() {
+  static std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const auto& e : EstimatorRegistry()) n.push_back(e.name);
+    for (const auto& e : MutableRegistry()) n.push_back(e.name);
     return n;
   }();
   return names;
+}
+
+bool IsEstimatorName(const std::string& s) {
+  if (s.empty() || s[0] < 'a' || s[0] > 'z') return false;
+  for (char c : s) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const std::deque<EstimatorEntry>& EstimatorRegistry() { return MutableRegistry(); }
+
+const std::vector<std::string>& EstimatorNames() { return MutableNames(); }
+
+void RegisterEstimator(EstimatorEntry entry) {
+  if (!IsEstimatorName(entry.name)) {
+    throw std::invalid_argument("estimator name '" + entry.name +
+                                "' is not a lower-case identifier ([a-z][a-z0-9_]*)");
+  }
+  for (const auto& e : MutableRegistry()) {
+    if (e.name == entry.name) {
+      throw std::invalid_argument("estimator '" + entry.name + "' is already registered");
+    }
+  }
+  if (!entry.make) throw std::invalid_argument("estimator '" + entry.name + "' has no factory");
+  MutableNames().push_back(entry.name);  // first: Names() exists before the entry is added
+  MutableRegistry().push_back(std::move(entry));
 }
 
 const EstimatorEntry& FindEstimator(const std::string& name) {

@@ -1,8 +1,11 @@
 // The estimator registry: name -> {parameter sections it accepts, factory, default tuning grid}.
 // Adding an estimator is one file (its class, with kParamSections and Tunables()) plus one line
-// in estimator_factory.cpp (docs/estimators.md, "Adding an estimator").
+// in estimator_factory.cpp (docs/estimators.md, "Adding an estimator"); a program outside the
+// project (examples/custom_estimator) or a plug-in (tiplab run --plugin) adds its own with
+// RegisterEstimator before it loads an experiment that names it.
 #pragma once
 
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -30,7 +33,13 @@ struct EstimatorEntry {
   std::vector<TunableParam> tunables;
 };
 
-const std::vector<EstimatorEntry>& EstimatorRegistry();
+// The built-in estimators, then the registered ones in registration order. Entries never move
+// (references stay valid while more are registered).
+const std::deque<EstimatorEntry>& EstimatorRegistry();
+// Adds an estimator under entry.name: a lower-case identifier ([a-z][a-z0-9_]*) not yet
+// registered, with a factory. Throws std::invalid_argument otherwise (the message names the
+// estimator). Not thread-safe: register before loading experiments and starting runs.
+void RegisterEstimator(EstimatorEntry entry);
 // Throws std::invalid_argument for an unknown name, listing the known ones.
 const EstimatorEntry& FindEstimator(const std::string& name);
 const std::vector<std::string>& EstimatorNames();

@@ -112,6 +112,8 @@ class InputsCache {
 
 std::string CaseName(std::size_t index) { return fmt::format("case_{:06d}", index); }
 
+}  // namespace
+
 Json MetricsJson(const EstimatorMetrics& m) {
   const auto axis = [](const AxisMetrics& a) {
     return Json{{"rmse", a.rmse}, {"max_abs", a.max_abs}, {"p95", a.p95}, {"bias", a.bias},
@@ -136,6 +138,8 @@ Json MetricsJson(const EstimatorMetrics& m) {
               {"missed", w.missed},
               {"false_alarms", w.false_alarms}};
 }
+
+namespace {
 
 // Returns whether the case's simulation succeeded.
 bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,

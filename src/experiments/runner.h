@@ -4,9 +4,11 @@
 // shared by every seed, sensor, estimator and metrics variation on it.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "experiments/experiment.h"
+#include "experiments/metrics.h"
 
 namespace tiplab {
 
@@ -28,6 +30,9 @@ struct RunSummary {
 
 // Throws InputError when out_dir holds another experiment's results or the shard is invalid.
 RunSummary RunExperiment(const ExperimentSpec& e, const RunOptions& opts);
+
+// One estimator's metrics as a case file stores them (cases/case_N.json, "estimators").
+nlohmann::ordered_json MetricsJson(const EstimatorMetrics& m);
 
 // The experiment's identity (FNV-1a of its canonical text), as 16 hex digits.
 std::string ExperimentHash(const ExperimentSpec& e);

@@ -15,7 +15,8 @@ add_library(tiplab_sundials SHARED
   cvode_bdf.cpp
   ida_dae.cpp
 )
-target_include_directories(tiplab_sundials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(tiplab_sundials PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
+  $<INSTALL_INTERFACE:include/tiplab>)
 set_target_properties(tiplab_sundials PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

@@ -1,0 +1,125 @@
+// `tiplab run EXP.yaml --plugin libX.so` (issue 16 item 2): a plug-in built in this test tree
+// (tests/cli/plugins/) registers an estimator that an experiment names; the bad inputs (not a
+// shared object, not a plug-in, another API version, a name that exists) are clear errors with
+// exit code 2.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace tiplab {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kTiplab = std::string(TIPLAB_BINARY_DIR) + "/tiplab";
+const std::string kExperiment =
+    std::string(TIPLAB_SOURCE_DIR) + "/tests/cli/data/plugin_experiment.yaml";
+
+struct Result {
+  int exit_code;
+  std::string output;
+};
+
+class Plugin : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("tiplab_plugin_" + std::to_string(getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // tiplab run on the plug-in experiment with the given --plugin options.
+  Result Run(const std::string& plugin_args) {
+    const fs::path log = root_ / "log.txt";
+    const std::string cmd = kTiplab + " run " + kExperiment + " --out " + (root_ / "out").string() +
+                            " --threads 1 --quiet --no-plots " + plugin_args + " > " +
+                            log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  }
+
+  fs::path root_;
+};
+
+TEST_F(Plugin, RegisteredEstimatorRunsAndScoresLikeTheSameBuiltInAlgorithm) {
+  const Result r = Run(std::string("--plugin ") + TIPLAB_GOOD_PLUGIN);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(root_ / "out/cases/case_000000.json");
+  ASSERT_TRUE(in.good());
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const auto& est = j.at("estimators");
+  ASSERT_EQ(est.size(), 2u);
+  EXPECT_EQ(est[0].at("label"), "cog");
+  EXPECT_EQ(est[1].at("label"), "plugin_cog");
+  // The plug-in computes the CoG estimator's formula on the same samples with the same
+  // kinematics: every metric must be the same number (exact: same operations in the same order).
+  for (const char* axis : {"x", "y"}) {
+    for (const char* m : {"rmse", "max_abs", "p95", "bias"}) {
+      EXPECT_EQ(est[0].at(axis).at(m), est[1].at(axis).at(m)) << axis << "." << m;
+    }
+  }
+  EXPECT_GT(est[1].at("samples").get<int>(), 0);
+}
+
+TEST_F(Plugin, WithoutThePluginTheNameIsUnknown) {
+  const Result r = Run("");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("unknown estimator 'plugin_cog'"));
+}
+
+TEST_F(Plugin, AFileThatIsNoSharedObjectIsRefused) {
+  const fs::path fake = root_ / "libfake.so";
+  std::ofstream(fake) << "not an ELF file\n";
+  const Result r = Run("--plugin " + fake.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--plugin " + fake.string() + ": cannot load"));
+}
+
+TEST_F(Plugin, AMissingFileIsRefused) {
+  const Result r = Run("--plugin " + (root_ / "nothing.so").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cannot load"));
+}
+
+TEST_F(Plugin, AModuleWithoutTheEntryPointsIsNotAPlugin) {
+  const Result r = Run(std::string("--plugin ") + TIPLAB_NOT_A_PLUGIN);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("not a tiplab plug-in"));
+}
+
+TEST_F(Plugin, AnotherApiVersionIsRefusedBeforeRegistering) {
+  const Result r = Run(std::string("--plugin ") + TIPLAB_WRONG_VERSION_PLUGIN);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("built for plug-in API version 2, this tiplab has version 1"));
+}
+
+TEST_F(Plugin, ANameThatExistsIsRefused) {
+  const Result r = Run(std::string("--plugin ") + TIPLAB_DUPLICATE_PLUGIN);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("estimator 'cog' is already registered"));
+}
+
+TEST_F(Plugin, TheSamePluginTwiceIsRefused) {
+  const Result r = Run(std::string("--plugin ") + TIPLAB_GOOD_PLUGIN + " --plugin " +
+                       TIPLAB_GOOD_PLUGIN);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("estimator 'plugin_cog' is already registered"));
+}
+
+}  // namespace
+}  // namespace tiplab
