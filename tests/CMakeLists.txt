@@ -3,10 +3,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tiplab_add_test(NAME LABEL SOURCES...)
+# tiplab_add_test(NAME LABEL SOURCES... [LINK LIBRARIES...]): linked to all of tiplab unless
+# LINK names the layers (a test of a Simbody-free layer links without Simbody: it proves the
+# layer needs none).
 function(tiplab_add_test name label)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tiplab GTest::gtest_main GTest::gmock tiplab_warnings)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LINK")
+  if(NOT arg_LINK)
+    set(arg_LINK tiplab)
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${arg_LINK} GTest::gtest_main GTest::gmock tiplab_warnings)
   set_property(TARGET ${name} PROPERTY TIMEOUT 600)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -16,15 +22,18 @@ endfunction()
 
 tiplab_add_test(common_tests quick
   common/yaml_reader_test.cpp
-  common/number_format_test.cpp)
+  common/number_format_test.cpp
+  LINK tiplab_common)
 tiplab_add_test(model_tests quick
   model/support_test.cpp
   model/model_loader_test.cpp
-  model/model_checks_test.cpp)
+  model/model_checks_test.cpp
+  LINK tiplab_model_loader)
 tiplab_add_test(kinematics_tests quick
   kinematics/cylinder_joint_test.cpp
   kinematics/bucket_linkage_test.cpp
-  kinematics/excavator_kinematics_test.cpp)
+  kinematics/excavator_kinematics_test.cpp
+  LINK tiplab_model_loader)
 tiplab_add_test(drive_tests quick
   dynamics/cylinder_drive_test.cpp)
 # The loader tests run the built `tiplab check`.
@@ -45,10 +54,13 @@ tiplab_add_test(dynamics_unit_tests quick
   dynamics/scenario_checks_test.cpp
   dynamics/loads_test.cpp
   dynamics/track_contact_test.cpp)
+# The estimators link without Simbody (and without dynamics/): only their layer, the sensors'
+# noise that makes the test streams, and the model loader.
+set(estimation_test_libs tiplab_estimation tiplab_sensors tiplab_model_loader)
 tiplab_add_test(estimation_filter_tests quick
-  estimation/noise_test.cpp
   estimation/filters_test.cpp
-  estimation/differentiator_test.cpp)
+  estimation/differentiator_test.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(estimation_tests quick
   estimation/estimators_test.cpp
   estimation/sczmp_test.cpp
@@ -60,10 +72,15 @@ tiplab_add_test(estimation_tests quick
   estimation/attitude_filter_test.cpp
   estimation/mass_kinematics_test.cpp
   estimation/load_sensing_test.cpp
-  estimation/sample_stream.cpp)
+  estimation/sample_stream.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(estimation_alloc_tests quick
   estimation/estimator_alloc_test.cpp
-  estimation/sample_stream.cpp)
+  estimation/sample_stream.cpp
+  LINK ${estimation_test_libs})
+tiplab_add_test(estimation_registry_tests quick
+  estimation/estimator_registry_test.cpp
+  LINK ${estimation_test_libs})
 tiplab_add_test(experiment_unit_tests quick
   experiments/metrics_test.cpp)
 # The runner tests drive the built tiplab program.
@@ -124,6 +141,7 @@ tiplab_add_test(analysis_truth_tests full
 add_dependencies(analysis_truth_tests tiplab_cli)
 target_include_directories(analysis_truth_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/model)
 tiplab_add_test(sensors_tests quick
+  sensors/noise_test.cpp
   sensors/sensor_model_test.cpp
   sensors/realistic_sensors_test.cpp)
 tiplab_add_test(experiment_protocol_tests full
@@ -143,5 +161,52 @@ target_link_libraries(validation_excavator_tests PRIVATE tiplab_validation)
 # signals, concurrent runs, damaged results, messages.
 tiplab_add_test(cli_robustness_tests quick cli/cli_robustness_test.cpp)
 add_dependencies(cli_robustness_tests tiplab_cli)
+# Estimator plug-ins (tiplab run --plugin): modules built against the headers only
+# (tiplab_plugin), loaded by the built program.
+function(tiplab_test_plugin name source estimator)
+  add_library(${name} MODULE cli/plugins/${source})
+  target_link_libraries(${name} PRIVATE tiplab_plugin tiplab_warnings)
+  target_compile_definitions(${name} PRIVATE PLUGIN_ESTIMATOR_NAME="${estimator}")
+endfunction()
+tiplab_test_plugin(test_good_plugin good_plugin.cpp plugin_cog)
+tiplab_test_plugin(test_duplicate_plugin good_plugin.cpp cog)
+tiplab_test_plugin(test_wrong_version_plugin wrong_version_plugin.cpp -)
+tiplab_test_plugin(test_not_a_plugin not_a_plugin.cpp -)
+tiplab_add_test(plugin_tests quick cli/plugin_test.cpp LINK nlohmann_json::nlohmann_json)
+add_dependencies(plugin_tests tiplab_cli test_good_plugin test_duplicate_plugin
+  test_wrong_version_plugin test_not_a_plugin)
+target_compile_definitions(plugin_tests PRIVATE
+  TIPLAB_GOOD_PLUGIN="$<TARGET_FILE:test_good_plugin>"
+  TIPLAB_DUPLICATE_PLUGIN="$<TARGET_FILE:test_duplicate_plugin>"
+  TIPLAB_WRONG_VERSION_PLUGIN="$<TARGET_FILE:test_wrong_version_plugin>"
+  TIPLAB_NOT_A_PLUGIN="$<TARGET_FILE:test_not_a_plugin>")
+
+# tiplab sensors / score: estimators outside tiplab through CSV.
+tiplab_add_test(external_estimator_tests quick experiments/external_estimator_test.cpp)
+add_dependencies(external_estimator_tests tiplab_cli)
+
 tiplab_add_test(input_fuzz_tests quick experiments/input_fuzz_test.cpp)
 tiplab_add_test(case_file_tests quick experiments/case_file_test.cpp common/files_test.cpp)
+
+# The layering (src/layers.cmake): every include of src/ is allowed by the table, and the check
+# does fail on a file that includes Simbody, dynamics/ and sensors/ from estimation/.
+add_test(NAME Layering.IncludesFollowTheLayers
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+set_tests_properties(Layering.IncludesFollowTheLayers PROPERTIES LABELS quick
+  PASS_REGULAR_EXPRESSION "includes checked, none forbidden")
+add_test(NAME Layering.CheckFailsOnForbiddenIncludes
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/src
+          -DEXTRA=${CMAKE_CURRENT_SOURCE_DIR}/layering/data/forbidden_includes.cpp
+          -DEXTRA_AS=estimation/forbidden_includes.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
+set_tests_properties(Layering.CheckFailsOnForbiddenIncludes PROPERTIES LABELS quick
+  PASS_REGULAR_EXPRESSION "forbidden_includes.cpp:2: includes Simbody.h: Simbody in layer 'estimation'.*:3: includes dynamics/simulate.h: layer 'estimation' may not use layer 'dynamics'.*:4: includes sensors/noise.h: layer 'estimation' may not use layer 'sensors'.*3 forbidden include")
+
+# The installed package (issue 16 item 1): `cmake --install` into a temporary prefix, then
+# examples/custom_estimator configured, built (Release) and run against it as an outside project.
+add_test(NAME Install.CustomEstimatorBuildsAgainstTheStagedInstall
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/custom_estimator_test.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(Install.CustomEstimatorBuildsAgainstTheStagedInstall PROPERTIES
+  LABELS full TIMEOUT 900)

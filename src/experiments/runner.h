@@ -4,9 +4,11 @@
 // shared by every seed, sensor, estimator and metrics variation on it.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "experiments/experiment.h"
+#include "experiments/metrics.h"
 
 namespace tiplab {
 

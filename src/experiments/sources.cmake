@@ -1,11 +1,13 @@
-target_sources(tiplab PRIVATE
+target_sources(tiplab_experiments PRIVATE
   experiments/case_data.cpp
+  experiments/case_replay.cpp
   experiments/case_inputs.cpp
   experiments/case_file.cpp
   experiments/case_result.cpp
   experiments/json_fields.cpp
   experiments/claims.cpp
   experiments/experiment.cpp
+  experiments/external_estimates.cpp
   experiments/metrics.cpp
   experiments/output_files.cpp
   experiments/protocol.cpp
