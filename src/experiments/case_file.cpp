@@ -91,6 +91,7 @@ Json ReadExperimentJson(const std::string& path) {
   Expect(j, "hash", Kind::kString, path, "");
   Expect(j, "cases", Kind::kCount, path, "");
   if (j.contains("paper_claims")) Expect(j, "paper_claims", Kind::kBool, path, "");
+  if (j.contains("comparison_claims")) Expect(j, "comparison_claims", Kind::kBool, path, "");
   return j;
 }
 

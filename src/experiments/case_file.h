@@ -10,7 +10,7 @@
 
 namespace tiplab {
 
-// experiment.json: name, hash, cases (and optionally paper_claims).
+// experiment.json: name, hash, cases (and optionally paper_claims, comparison_claims).
 nlohmann::ordered_json ReadExperimentJson(const std::string& path);
 
 // One case file. `expected_cases` bounds its index; the file name must be the index's

@@ -64,7 +64,7 @@ class CaseSources {
       std::string under_root;  // the settings under this root, with their place in the file
       for (std::size_t i = 0; i < point_.settings.size(); ++i) {
         const std::string& path = point_.settings[i].path;
-        if (path.compare(0, root.size() + 1, root + ".") != 0) continue;
+        if (path != root && path.compare(0, root.size() + 1, root + ".") != 0) continue;
         const YAML::Mark mark = values_[i].Mark();
         under_root += (under_root.empty() ? "" : ", ") + path + " from " +
                       FormatLocation(SourceLocation{e_.file, mark.line + 1, mark.column + 1});
@@ -88,6 +88,10 @@ class CaseSources {
     const std::string prefix = root + ".";
     for (std::size_t i = 0; i < point_.settings.size(); ++i) {
       const std::string& path = point_.settings[i].path;
+      if (path == root) {  // the whole block (`sensors`): this case reads the setting's value
+        node.reset(values_[i]);
+        continue;
+      }
       if (path.compare(0, prefix.size(), prefix) != 0) continue;
       try {
         SetYamlPath(node, path.substr(prefix.size()), values_[i], /*copy=*/false);

@@ -2,54 +2,18 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <limits>
+#include <algorithm>
 #include <map>
+
+#include "experiments/claim_verdicts.h"
 
 namespace tiplab {
 using Json = nlohmann::ordered_json;
 
 namespace {
 
-enum class Verdict { kSupported, kMeansOnly, kNotSupported, kNotTestable };
-
-const char* VerdictText(Verdict v) {
-  switch (v) {
-    case Verdict::kSupported: return "**supported**";
-    case Verdict::kMeansOnly: return "supported on the means, within the confidence intervals";
-    case Verdict::kNotSupported: return "**not supported**";
-    case Verdict::kNotTestable: break;
-  }
-  return "not testable here";
-}
-
-std::string Sec(const Stat& s) {
-  return s.n == 0 || !std::isfinite(s.mean) ? std::string("none") : fmt::format("{:.3f} s", s.mean);
-}
-
-// A lead time for comparisons: no warning before any event counts as the latest possible.
-double LeadOrNever(const Stat& s) {
-  return s.n == 0 || !std::isfinite(s.mean) ? -std::numeric_limits<double>::infinity() : s.mean;
-}
-
-std::string Mm(const Stat& s) {
-  if (s.n == 0 || !std::isfinite(s.mean)) return "-";
-  return std::isfinite(s.ci) ? fmt::format("{:.2f} ± {:.2f} mm", 1e3 * s.mean, 1e3 * s.ci)
-                             : fmt::format("{:.2f} mm", 1e3 * s.mean);
-}
-
-// "a < b" holds beyond the confidence intervals, holds on the means only, or fails.
-Verdict Less(const Stat& a, const Stat& b) {
-  if (a.n == 0 || b.n == 0 || !std::isfinite(a.mean) || !std::isfinite(b.mean)) {
-    return Verdict::kNotTestable;
-  }
-  const double ca = std::isfinite(a.ci) ? a.ci : 0.0, cb = std::isfinite(b.ci) ? b.ci : 0.0;
-  if (a.mean + ca < b.mean - cb) return Verdict::kSupported;
-  if (a.mean < b.mean) return Verdict::kMeansOnly;
-  return Verdict::kNotSupported;
-}
-
-Verdict Holds(bool b) { return b ? Verdict::kSupported : Verdict::kNotSupported; }
+// The condition axis that names another sensor set (its first value: the paper's).
+constexpr const char* kSensorAxis = "sensors";
 
 struct ClaimResult {
   std::string claim;
@@ -59,7 +23,7 @@ struct ClaimResult {
 
 std::string Warned(const SummaryRow& r) {
   return fmt::format("lead {} ({} missed of {}, {} false alarms, {} start-up warnings)",
-                     Sec(r.lead_time), r.missed, r.events, r.false_alarms, r.startup_warnings);
+                     SecText(r.lead_time), r.missed, r.events, r.false_alarms, r.startup_warnings);
 }
 
 // The estimator claims of one scenario at one point (a condition's base sweep point).
@@ -71,18 +35,18 @@ std::vector<ClaimResult> EstimatorClaims(const SummaryTable& table, int s, int p
   if (!zmp || !sc) return out;
   out.push_back({"\"ZMP value have much noise more than SCZMP value\" (Fig. 11)",
                  Less(sc->jitter_x, zmp->jitter_x),
-                 fmt::format("jitter of the error: SCZMP {}, ZMP {}", Mm(sc->jitter_x),
-                             Mm(zmp->jitter_x))});
+                 fmt::format("jitter of the error: SCZMP {}, ZMP {}", MmText(sc->jitter_x),
+                             MmText(zmp->jitter_x))});
   out.push_back({"\"SCZMP ... a more accurate output, compare with general ZMP\"",
                  Less(sc->rmse_x, zmp->rmse_x),
-                 fmt::format("RMSE x: SCZMP {}, ZMP {}", Mm(sc->rmse_x), Mm(zmp->rmse_x))});
+                 fmt::format("RMSE x: SCZMP {}, ZMP {}", MmText(sc->rmse_x), MmText(zmp->rmse_x))});
   if (cog) {
     out.push_back({"ZMP is more accurate than the static CoG under sudden motion",
                    Less(zmp->rmse_x, cog->rmse_x),
-                   fmt::format("RMSE x: ZMP {}, CoG {}", Mm(zmp->rmse_x), Mm(cog->rmse_x))});
+                   fmt::format("RMSE x: ZMP {}, CoG {}", MmText(zmp->rmse_x), MmText(cog->rmse_x))});
     out.push_back({"SCZMP is more accurate than the CoG it compensates",
                    Less(sc->rmse_x, cog->rmse_x),
-                   fmt::format("RMSE x: SCZMP {}, CoG {}", Mm(sc->rmse_x), Mm(cog->rmse_x))});
+                   fmt::format("RMSE x: SCZMP {}, CoG {}", MmText(sc->rmse_x), MmText(cog->rmse_x))});
   }
   out.push_back({"(ours) SCZMP's low-pass filter delays it",
                  Holds(sc->lag_x.mean > zmp->lag_x.mean),
@@ -101,8 +65,8 @@ std::vector<ClaimResult> EstimatorClaims(const SummaryTable& table, int s, int p
     }
     out.push_back({fmt::format("(ours) `{}` beats SCZMP in accuracy", kf.estimator),
                    Less(kf.rmse_x, sc->rmse_x),
-                   fmt::format("RMSE x: {} {}, SCZMP {}", kf.estimator, Mm(kf.rmse_x),
-                               Mm(sc->rmse_x))});
+                   fmt::format("RMSE x: {} {}, SCZMP {}", kf.estimator, MmText(kf.rmse_x),
+                               MmText(sc->rmse_x))});
     const std::string earlier = fmt::format("(ours) `{}` warns earlier than SCZMP", kf.estimator);
     if (kf.events > 0) {
       out.push_back({earlier, Holds(LeadOrNever(kf.lead_time) > LeadOrNever(sc->lead_time)),
@@ -183,47 +147,72 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
   md += "\n";
 
   const char* tables[2] = {"Table 3 (stable inputs)", "Table 4 (unstable inputs)"};
-  // Per scenario: verdicts per claim over the conditions, then the numbers per condition.
+  // A `sensors` axis (another sensor set beside the paper's): the claims are judged per sensor
+  // set, over that set's conditions, so that the paper's claims keep the paper's sensors.
+  std::vector<std::string> sets;
+  std::map<std::string, std::vector<int>> set_conds;
+  for (const auto& [i, ci] : conds) {
+    std::string set;
+    for (const auto& [axis, value] : ci.axes) {
+      if (axis == kSensorAxis) set = value;
+    }
+    if (!set_conds.count(set)) sets.push_back(set);
+    set_conds[set].push_back(i);
+  }
+  // Per sensor set and scenario: verdicts per claim over the set's conditions, then the numbers
+  // per condition.
   std::string details;
-  for (int s = 0; s < 2; ++s) {
-    std::vector<std::string> order;
-    std::map<std::string, std::map<Verdict, std::vector<int>>> tally;
-    std::string scenario;
-    for (const auto& [i, ci] : conds) {
-      const std::vector<ClaimResult> rs = EstimatorClaims(table, s, ci.base_point);
-      if (rs.empty()) continue;
-      if (scenario.empty()) scenario = table.find(s, ci.base_point, "zmp")->scenario;
-      details += fmt::format("### {}, C{}: {}\n\n| claim | verdict | numbers |\n|---|---|---|\n",
-                             tables[s], i, ci.label);
-      for (const ClaimResult& r : rs) {
-        if (!tally.count(r.claim)) order.push_back(r.claim);
-        tally[r.claim][r.verdict].push_back(i);
-        details += fmt::format("| {} | {} | {} |\n", r.claim, VerdictText(r.verdict), r.numbers);
+  for (const std::string& set : sets) {
+    const std::vector<int>& members = set_conds[set];
+    const std::size_t n_set = members.size();
+    if (sets.size() > 1) {
+      md += fmt::format("# Sensor set: {}{}\n\n", set,
+                        set == sets.front() ? " (the paper's claims are judged on it)"
+                                            : " (beside the paper's; docs/estimators.md)");
+    }
+    for (int s = 0; s < 2; ++s) {
+      std::vector<std::string> order;
+      std::map<std::string, std::map<Verdict, std::vector<int>>> tally;
+      std::string scenario;
+      for (int i : members) {
+        const ConditionInfo& ci = conds.at(i);
+        const std::vector<ClaimResult> rs = EstimatorClaims(table, s, ci.base_point);
+        if (rs.empty()) continue;
+        if (scenario.empty()) scenario = table.find(s, ci.base_point, "zmp")->scenario;
+        details += fmt::format("### {}, C{}: {}\n\n| claim | verdict | numbers |\n|---|---|---|\n",
+                               tables[s], i, ci.label);
+        for (const ClaimResult& r : rs) {
+          if (!tally.count(r.claim)) order.push_back(r.claim);
+          tally[r.claim][r.verdict].push_back(i);
+          details += fmt::format("| {} | {} | {} |\n", r.claim, VerdictText(r.verdict), r.numbers);
+        }
+        details += "\n";
       }
-      details += "\n";
+      if (order.empty()) continue;
+      md += fmt::format("## {}: {}{}\n\n", tables[s], scenario,
+                        sets.size() > 1 ? ", sensors " + set : std::string());
+      md += "| claim | verdict over the conditions | supported (beyond the CIs) in | on the means "
+            "only in | not supported in | not testable in |\n|---|---|---|---|---|---|\n";
+      for (const std::string& claim : order) {
+        auto& t = tally[claim];
+        const auto list = [&t](Verdict v) {
+          if (!t.count(v)) return std::string("-");
+          std::string out;
+          for (int i : t.at(v)) out += (out.empty() ? "C" : ", C") + std::to_string(i);
+          return out;
+        };
+        const auto count = [&t](Verdict v) { return t.count(v) ? t.at(v).size() : std::size_t{0}; };
+        const std::size_t k = count(Verdict::kSupported);
+        const std::size_t testable = n_set - count(Verdict::kNotTestable);
+        md += fmt::format("| {} | supported in {} of {} conditions{} | {} | {} | {} | {} |\n", claim,
+                          k, testable,
+                          testable < n_set ? fmt::format(" ({} not testable)", n_set - testable)
+                                           : "",
+                          list(Verdict::kSupported), list(Verdict::kMeansOnly),
+                          list(Verdict::kNotSupported), list(Verdict::kNotTestable));
+      }
+      md += "\n";
     }
-    if (order.empty()) continue;
-    md += fmt::format("## {}: {}\n\n", tables[s], scenario);
-    md += "| claim | verdict over the conditions | supported (beyond the CIs) in | on the means "
-          "only in | not supported in | not testable in |\n|---|---|---|---|---|---|\n";
-    for (const std::string& claim : order) {
-      auto& t = tally[claim];
-      const auto list = [&t](Verdict v) {
-        if (!t.count(v)) return std::string("-");
-        std::string out;
-        for (int i : t.at(v)) out += (out.empty() ? "C" : ", C") + std::to_string(i);
-        return out;
-      };
-      const auto count = [&t](Verdict v) { return t.count(v) ? t.at(v).size() : std::size_t{0}; };
-      const std::size_t k = count(Verdict::kSupported);
-      const std::size_t testable = n - count(Verdict::kNotTestable);
-      md += fmt::format("| {} | supported in {} of {} conditions{} | {} | {} | {} | {} |\n", claim,
-                        k, testable,
-                        testable < n ? fmt::format(" ({} not testable)", n - testable) : "",
-                        list(Verdict::kSupported), list(Verdict::kMeansOnly),
-                        list(Verdict::kNotSupported), list(Verdict::kNotTestable));
-    }
-    md += "\n";
   }
 
   // The paper's own outcome: Table 3 stable, Table 4 tips over.
@@ -235,7 +224,10 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
   int holds = 0, judged = 0;
   std::map<std::string, std::vector<std::string>> window;  // other axes -> grounds where it holds
   std::vector<std::string> window_order;
+  const std::vector<int>& first_set = set_conds[sets.empty() ? std::string() : sets.front()];
   for (const auto& [i, ci] : conds) {
+    // The ground truths do not depend on the sensors: one sensor set's conditions suffice.
+    if (std::find(first_set.begin(), first_set.end(), i) == first_set.end()) continue;
     const Truth& a = ci.truth[0];
     const Truth& b = ci.truth[1];
     std::string verdict = "not testable here";
@@ -252,7 +244,7 @@ std::string PaperClaims(const SummaryTable& table, const std::vector<Json>& case
     for (const auto& [axis, value] : ci.axes) {
       if (axis == "ground") {
         ground = value;
-      } else {
+      } else if (axis != kSensorAxis) {
         others += (others.empty() ? "" : ", ") + axis + "=" + value;
       }
     }

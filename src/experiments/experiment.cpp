@@ -38,16 +38,21 @@ const std::set<std::string> kSweepRoots = {"model", "estimator_model", "scenario
                                            "estimators", "metrics"};
 
 void CheckSweepPath(const YamlValue& where, const std::string& path) {
+  if (path == "sensors") return;  // the whole sensor block (another sensor set)
   const std::string root = path.substr(0, path.find('.'));
   if (kSweepRoots.count(root) == 0 || path.find('.') == std::string::npos) {
     where.fail("sweep path '" + path + "' must start with one of model., estimator_model., "
-               "scenario., sensors., estimators.<label>., metrics.");
+               "scenario., sensors., estimators.<label>., metrics. (or be `sensors`, the whole "
+               "sensor block)");
   }
 }
 
 
+}  // namespace
+
 // The condition matrix: the product of named axes, each value a labelled set of overrides.
-std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_condition) {
+std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_condition,
+                                      const YamlKeys& keys) {
   const std::size_t max_cases =
       cm.has("max_cases") ? static_cast<std::size_t>(cm.getIntInRange("max_cases", 1, 100000000))
                           : kDefaultMaxCases;
@@ -80,9 +85,10 @@ std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_c
       const YamlMap set = vm.getMap("set");
       for (const std::string& k : set.keys()) {
         CheckSweepPath(set.get(k), k);
-        one.settings.push_back(SweepSetting{k, YAML::Clone(set.get(k).node()),
-                                            {"conditions", "axes", std::to_string(a), "values",
-                                             std::to_string(v), "set", k}});
+        YamlKeys source = keys;
+        source.insert(source.end(),
+                      {"axes", std::to_string(a), "values", std::to_string(v), "set", k});
+        one.settings.push_back(SweepSetting{k, YAML::Clone(set.get(k).node()), source});
       }
       set.finish();
       vm.finish();
@@ -103,9 +109,6 @@ std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_c
   cm.finish();
   return out;
 }
-
-
-}  // namespace
 
 std::shared_ptr<const std::string> ReadInputText(const std::string& path, const YamlValue* ref) {
   try {
@@ -392,7 +395,8 @@ ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
   e.conditions.push_back(Condition{"default", {}, {}});
   std::string condition_text;  // the conditions' overrides, for the identity of the results
   if (const auto cs = top.find("conditions")) {
-    e.conditions = ReadConditions(cs->asMap(), e.points.size() * scenarios.size() * e.seed_count);
+    e.conditions = ReadConditions(cs->asMap(), e.points.size() * scenarios.size() * e.seed_count,
+                                  {"conditions"});
     for (const Condition& c : e.conditions) {
       condition_text += "\ncondition=" + c.label + ":";
       for (const SweepSetting& st : c.settings) condition_text += " " + st.path + "=" + LabelText(st.value);
@@ -457,12 +461,18 @@ ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
   // when a tuned file replaced them; and so must the train cases. The same (scenario, point)
   // pairs as above. Refilled, not assigned: assigning YAML nodes rewrites them.
   const auto check_all = [&](const ExperimentSpec& spec) {
+    // A train set with its own conditions has its own points: every one (a matrix is small).
+    std::vector<std::size_t> points = to_check;
+    if (spec.points.size() != n_points) {
+      points.clear();
+      for (std::size_t p = 0; p < spec.points.size(); ++p) points.push_back(p);
+    }
     for (std::size_t s = 0; s < spec.scenarios.size(); ++s) {
-      for (std::size_t p : to_check) {
+      for (std::size_t p : points) {
         CaseId id_c;
         id_c.scenario = static_cast<int>(s);
         id_c.point = static_cast<int>(p);
-        id_c.index = (s * n_points + p) * static_cast<std::size_t>(spec.seed_count);
+        id_c.index = (s * spec.points.size() + p) * static_cast<std::size_t>(spec.seed_count);
         ResolveCase(spec, id_c);
       }
     }

@@ -132,6 +132,9 @@ struct ExperimentSpec {
   std::vector<YamlKeys> train_scenario_keys;                             // as scenario_keys
   std::uint64_t train_seed_base = 0;
   int train_seed_count = 0;
+  // `train.conditions`: the train set's own condition matrix (other grounds, say) in place of
+  // the experiment's `conditions` (empty: the train set shares the test's conditions).
+  std::vector<Condition> train_conditions;
   TuningConfig tuning;
   std::string tuned_file;  // tuned_parameters: its params replaced the estimators' ("" none)
 
@@ -174,6 +177,12 @@ struct ScenarioList {
 };
 ScenarioList ReadScenarioList(const YamlSeq& seq, const std::string& dir,
                               const ExperimentSpec& e, const YamlKeys& list_keys);
+
+// A condition matrix (`conditions:`, `train.conditions:`) at `keys` in the experiment file: the
+// product of its named axes, each value a labelled set of overrides; at most `max_cases` (its
+// key, default 100000) cases of `cases_per_condition` each.
+std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_condition,
+                                      const YamlKeys& keys);
 
 // The text of a file, for parsing it afresh per case; an InputError if it cannot be read (at
 // `ref`, the key that names the file, when given).

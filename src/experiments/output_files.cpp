@@ -104,6 +104,8 @@ std::string ExperimentJson(const ExperimentSpec& e) {
   id["experiment_file"] = RecordedExperimentPath(e.file);
   id["cases"] = e.caseCount();
   id["paper_claims"] = e.paper_claims;
+  // A train/test experiment: claims.md is the comparison on its (test) cases.
+  if (!e.train_scenarios.empty()) id["comparison_claims"] = true;
   return id.dump(2) + "\n";
 }
 

@@ -76,6 +76,11 @@ void ReadProtocol(const YamlMap& top, const std::string& dir, bool apply_tuned, 
       seeds.get("base").fail("the train seeds must differ from the test seeds (seeds.base)");
     }
     seeds.finish();
+    if (const auto cs = t.find("conditions")) {
+      e->train_conditions =
+          ReadConditions(cs->asMap(), e->train_scenarios.size() * e->train_seed_count,
+                         {"train", "conditions"});
+    }
     // No test scenario may also be a train scenario (the same text, before any sweep).
     std::set<std::string> test;
     for (const auto& s : e->scenarios) test.insert(CanonicalYaml(s));
@@ -110,6 +115,11 @@ ExperimentSpec TrainSpec(const ExperimentSpec& e) {
   t.scenario_sources = e.train_scenario_sources;
   t.scenario_texts = e.train_scenario_texts;
   t.scenario_keys = e.train_scenario_keys;
+  if (!e.train_conditions.empty()) {
+    t.conditions = e.train_conditions;
+    t.points.setConditions(e.train_conditions);
+  }
+  t.train_conditions.clear();
   t.seed_base = e.train_seed_base;
   t.seed_count = e.train_seed_count;
   t.train_scenarios.clear();

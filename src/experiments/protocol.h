@@ -1,5 +1,6 @@
 // The train/test protocol of an experiment file (docs/experiments.md, "Fair protocol"):
-//   train: {scenarios: [...], seeds: {base, count}}   the tuning set of `tiplab tune`
+//   train: {scenarios: [...], seeds: {base, count}, conditions: {...}}   the tuning set of
+//          `tiplab tune` (its optional condition matrix replaces the experiment's: other grounds)
 //   tuning: {false_alarm_penalty, missed_penalty, lead_reward, passes}   its objective
 //   tuned_parameters: FILE   parameters written by `tiplab tune`, replacing the estimators'
 // all optional. `scenarios` and `seeds` stay the test set, the only cases `tiplab run` scores.

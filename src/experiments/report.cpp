@@ -15,6 +15,7 @@
 #include "common/input_error.h"
 #include "experiments/case_file.h"
 #include "experiments/claims.h"
+#include "experiments/comparison_claims.h"
 #include "experiments/output_files.h"
 #include "experiments/summary_table.h"
 
@@ -109,7 +110,11 @@ ReportSummary WriteReport(const std::string& dir, const ReportOptions& opts) {
   write("summary.csv", SummaryCsv(table));
   write("summary.md", SummaryMarkdown(table, title, note, cases));
   write("summary.tex", SummaryLatex(table, title));
-  if (exp.value("paper_claims", false)) write("claims.md", PaperClaims(table, cases));
+  if (exp.value("paper_claims", false)) {
+    write("claims.md", PaperClaims(table, cases));
+  } else if (exp.value("comparison_claims", false)) {
+    write("claims.md", ComparisonClaims(table, cases, title));
+  }
   if (opts.plots && fs::exists("/usr/bin/python3")) {
     const std::string script = std::string(SourceDir()) + "/tools/plot_results.py";
     if (fs::exists(script)) {

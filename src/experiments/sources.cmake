@@ -3,6 +3,7 @@ target_sources(tiplab PRIVATE
   experiments/case_inputs.cpp
   experiments/case_file.cpp
   experiments/claims.cpp
+  experiments/comparison_claims.cpp
   experiments/experiment.cpp
   experiments/metrics.cpp
   experiments/output_files.cpp

@@ -88,8 +88,10 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
                        "tiplab tune cannot tune an experiment that sweeps estimator parameters");
     }
   };
-  for (const Condition& c : e.conditions) {
-    for (const SweepSetting& s : c.settings) refuse(s);
+  for (const auto* conds : {&e.conditions, &e.train_conditions}) {
+    for (const Condition& c : *conds) {
+      for (const SweepSetting& s : c.settings) refuse(s);
+    }
   }
   if (e.points.isProduct()) {
     for (const Sweep::Axis& ax : e.points.axes()) refuse(SweepSetting{ax.path, {}, {}});

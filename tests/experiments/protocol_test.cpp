@@ -14,6 +14,7 @@
 
 #include "common/input_error.h"
 #include "experiments/case_data.h"
+#include "experiments/case_inputs.h"
 #include "experiments/experiment.h"
 #include "experiments/protocol.h"
 #include "experiments/tuning.h"
@@ -54,6 +55,7 @@ struct Parts {
   std::string train = Scenario("train_a", 0.09, 3.0);
   std::string train_seeds = "{base: 99, count: 2}";
   std::string tuned;  // tuned_parameters line
+  std::string train_conditions;  // lines under train: (indented by two), optional
   std::string estimators =
       "  - {name: cog}\n"
       "  - name: sczmp\n    params: {accel_source: measured}\n"
@@ -74,6 +76,7 @@ fs::path Write(const std::string& file, const Parts& p) {
            while (std::getline(in, line)) s += "  " + line + "\n";
            return s;
          }()
+      << p.train_conditions
       << "tuning: {false_alarm_penalty: 0.02, missed_penalty: 1.0, lead_reward: 0.05, passes: 1}\n"
       << p.tuned
       << "sensors:\n  set: paper\n  sample_rate: 100\n  stroke_noise: 0.0\n"
@@ -183,6 +186,45 @@ TEST(Protocol, ATestScenarioInTrainOrSharedSeedsAreErrors) {
   Parts d;
   d.tuned = "tuned_parameters: " + (kDir / "missing.yaml").string() + "\n";
   EXPECT_NE(ErrorOf(Write("missing_tuned.yaml", d)), "");
+}
+
+// A train set with its own condition matrix (other grounds) is tuned on those conditions only;
+// the test set keeps the experiment's; an error in a train condition names its line.
+TEST(Protocol, TrainConditionsReplaceTheTestConditionsForTuningOnly) {
+  const auto mat = [](const std::string& stiffness) {
+    return "{type: elastic, stiffness: " + stiffness +
+           ", exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, "
+           "stiction_length: 1.0e-4, damping_time: 0.005}}";
+  };
+  Parts a;
+  a.train_conditions = "  conditions:\n    axes:\n      - name: ground\n        values:\n"
+                       "          - {label: soft, set: {model.ground: " + mat("1.5e8") + "}}\n"
+                       "          - {label: softer, set: {model.ground: " + mat("1.25e8") + "}}\n";
+  const ExperimentSpec e = LoadExperiment(Write("train_conditions.yaml", a).string(), false);
+  ASSERT_EQ(e.conditions.size(), 1u);  // the test set: the model's own ground
+  EXPECT_EQ(e.caseCount(), 2u * 2u);   // 2 test scenarios x 2 seeds
+  const ExperimentSpec t = TrainSpec(e);
+  ASSERT_EQ(t.conditions.size(), 2u);
+  EXPECT_EQ(t.conditions[1].label, "ground=softer");
+  ASSERT_EQ(t.caseCount(), 1u * 2u * 2u);  // 1 train scenario x 2 conditions x 2 seeds
+  std::set<std::string> test_keys;
+  for (std::size_t i = 0; i < e.caseCount(); ++i) {
+    const CaseInputs c = ResolveCase(e, CaseOf(e, i));
+    EXPECT_EQ(c.model.ground.type, GroundType::kRigid);
+    test_keys.insert(c.physical_key);
+  }
+  const double expected[] = {1.5e8, 1.25e8};  // by condition
+  for (std::size_t i = 0; i < t.caseCount(); ++i) {
+    const CaseId id = CaseOf(t, i);
+    const CaseInputs c = ResolveCase(t, id);
+    EXPECT_EQ(c.model.ground.type, GroundType::kElastic);
+    EXPECT_EQ(c.model.ground.stiffness, expected[t.points.at(id.point).condition]);
+    EXPECT_EQ(test_keys.count(c.physical_key), 0u);
+  }
+  Parts bad = a;
+  bad.train_conditions.replace(bad.train_conditions.find("1.25e8"), 6, "-1");
+  EXPECT_THAT(ErrorOf(Write("bad_train_condition.yaml", bad)),
+              ::testing::ContainsRegex("bad_train_condition.yaml:[0-9]+:[0-9]+"));
 }
 
 // At the estimator's own threshold the trade-off recomputation reproduces its warnings.
