@@ -4,7 +4,7 @@ U per record, the true CoP and the loaded track rows; POSES.json: track geometry
 estimator series file if the run kept one).
 
 Three panels: side view (x-z of U), top view (x-y of U) with the support rectangle, and the CoP's
-x against time with a cursor. Every estimator keeps one colour (the order of the series file).
+x against time with a cursor. Every estimator keeps one colour (tools/palette.py, shared by every plot).
 
 Usage: animate.py POSES.csv POSES.json OUT(.gif|.mp4|.png) [--fps N] [--speed S] [--frames T ...]
 """
@@ -22,9 +22,10 @@ matplotlib.use("Agg")
 import matplotlib.animation as animation  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-# One colour per estimator across the project's plots (matplotlib's tab10 in series order).
-PALETTE = plt.get_cmap("tab10").colors
-TRUE_COLOUR = "black"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import palette  # noqa: E402  one colour per estimator across the project's plots
+
+TRUE_COLOUR = palette.TRUTH
 
 LINKS = [  # (from, to, width): upper structure, boom, arm, bucket, linkage; cylinders thinner
     ("swing_base", "swing_top", 4), ("swing_top", "A1", 4), ("A1", "A2", 4),
@@ -102,7 +103,7 @@ class Picture:
         (self.cop_top,) = self.top.plot([], [], "o", color=TRUE_COLOUR, ms=7, label="true CoP")
         self.est_side, self.est_top = [], []
         for i, lab in enumerate(self.labels):
-            c = PALETTE[i % len(PALETTE)]
+            c = palette.colour(lab)
             self.est_side.append(self.side.plot([], [], "^", color=c, ms=6, label=lab)[0])
             self.est_top.append(self.top.plot([], [], "^", color=c, ms=6, label=lab)[0])
         self.top.legend(loc="upper right", fontsize=7)
@@ -112,7 +113,7 @@ class Picture:
         self.cop.plot(t, poses["cop_u_x"], color=TRUE_COLOUR, lw=1.5, label="true CoP x")
         if series:
             for i, lab in enumerate(self.labels):
-                self.cop.plot(series["t"], series[lab + "_x"], color=PALETTE[i % len(PALETTE)],
+                self.cop.plot(series["t"], series[lab + "_x"], color=palette.colour(lab),
                               lw=1, label=lab)
         for e in (-L / 2, L / 2):
             self.cop.axhline(e, color="0.4", ls="--", lw=0.8)

@@ -4,20 +4,29 @@
 Usage: /usr/bin/python3 tools/plot_results.py RESULTS_DIR
 Writes RESULTS_DIR/plots/*.png and *.pdf:
   series_<scenario>.{png,pdf}  every estimator's x against time with the true CoP and the
-                               support-polygon edges (seed 0, base sweep point): the analogue of
+                               support-polygon edges (seed 0, first condition): the analogue of
                                the paper's Figs. 11-12
-  errors.{png,pdf}             distribution of the x error per estimator, over all cases
+  errors.{png,pdf}             RMSE x per estimator, one panel per scenario (never pooled over
+                               scenarios): boxes over the seeds with one condition, mean ± 95 % CI
+                               per condition with several
   sweep_<axis>.{png,pdf}       RMSE x against a one-axis sweep's values
-  tradeoff.{png,pdf}           accuracy (RMSE x) against warning lead time per estimator
+  tradeoff.{png,pdf}           accuracy (RMSE x) against warning lead time, one panel per
+                               scenario; an estimator that missed the event is drawn in the
+                               "missed" band, not left out
+One colour per estimator in every plot (tools/palette.py).
 """
 import csv
 import json
+import math
 import os
 import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import palette  # noqa: E402
 
 
 def read_csv(path):
@@ -31,18 +40,33 @@ def save(fig, out, name):
     plt.close(fig)
 
 
-def main(d):
-    out = os.path.join(d, "plots")
-    os.makedirs(out, exist_ok=True)
-    model_half = None
-    cases = sorted(f for f in os.listdir(os.path.join(d, "cases")) if f.endswith(".json"))
-    infos = [json.load(open(os.path.join(d, "cases", f))) for f in cases]
-    # Support half-length from the model copy (undercarriage.track_length).
-    for line in open(os.path.join(d, "model.yaml")):
-        s = line.strip()
-        if s.startswith("track_length:"):
-            model_half = 0.5 * float(s.split(":")[1].split("#")[0])
-    # Time series, seed 0 of the base point of each scenario.
+def num(s):
+    try:
+        v = float(s)
+    except (TypeError, ValueError):
+        return math.nan
+    return v
+
+
+def short_condition(label):
+    """'ground=rigid, frequency=1 Hz' -> 'rigid / 1 Hz' (tick labels that fit)."""
+    if label in ("", "base", "default"):
+        return "default"
+    return " / ".join(p.split("=", 1)[-1] for p in label.split(" | ")[0].split(", "))
+
+
+def panel_grid(n, width=5.0, height=3.6, max_cols=2):
+    cols = min(n, max_cols)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(width * cols, height * rows), squeeze=False)
+    flat = [a for row in axes for a in row]
+    for a in flat[n:]:
+        a.set_visible(False)
+    return fig, flat[:n]
+
+
+def plot_series(d, out, infos, model_half):
+    """Time series, seed 0 of the first point of each scenario."""
     for info in infos:
         if info["seed_index"] != 0 or info["point_index"] != 0 or not info["simulation_ok"]:
             continue
@@ -52,59 +76,172 @@ def main(d):
         rows = read_csv(path)
         t = [float(r["t"]) for r in rows]
         fig, ax = plt.subplots(figsize=(8, 4))
-        ax.plot(t, [1e3 * float(r["true_x"]) for r in rows], "k-", lw=2.0, label="true CoP")
+        ax.plot(t, [1e3 * float(r["true_x"]) for r in rows], color=palette.TRUTH, lw=2.0,
+                label="true CoP")
         for e in info["estimators"]:
             lab = e["label"]
-            ax.plot(t, [1e3 * float(r[lab + "_x"]) for r in rows], lw=0.9, label=lab)
+            ax.plot(t, [1e3 * float(r[lab + "_x"]) for r in rows], lw=0.9, label=lab,
+                    color=palette.colour(lab))
         if model_half:
             for s in (-1, 1):
-                ax.axhline(1e3 * s * model_half, color="r", ls="--", lw=0.8)
+                ax.axhline(1e3 * s * model_half, color="0.4", ls="--", lw=0.8)
         if info["tipover_time"] >= 0:
-            ax.axvline(info["tipover_time"], color="grey", ls=":", lw=0.8)
+            ax.axvline(info["tipover_time"], color="0.5", ls=":", lw=0.8)
         ax.set_xlabel("t [s]")
         ax.set_ylabel("x in U [mm]")
-        ax.set_title(f"{info['scenario']}: estimates and the true centre of pressure")
+        cond = info.get("condition", "default")
+        ax.set_title(f"{info['scenario']}, condition: {cond}\nestimates and the true centre of "
+                     f"pressure, x [mm] (seed 0; dashed: support edges)", fontsize=9)
         ax.legend(fontsize=7, ncol=3)
         save(fig, out, "series_" + info["scenario"])
-    # Error distributions from metrics.csv (RMSE x per case).
-    metrics = [r for r in read_csv(os.path.join(d, "metrics.csv")) if r["status"] == "ok"]
-    labels = list(dict.fromkeys(r["estimator"] for r in metrics))
-    if metrics:
-        fig, ax = plt.subplots(figsize=(6, 4))
-        ax.boxplot([[1e3 * float(r["rmse_x"]) for r in metrics if r["estimator"] == l] for l in labels],
-                   labels=labels)
-        ax.set_ylabel("RMSE x per case [mm]")
-        ax.set_title("error distribution over cases")
-        save(fig, out, "errors")
-    # Sweep curves when the sweep has one axis: RMSE x against its value.
-    summary = read_csv(os.path.join(d, "summary.csv"))
+
+
+def plot_errors(out, summary, metrics, labels, seeds):
+    """RMSE x per estimator, one panel per scenario (never pooled over scenarios)."""
+    scenarios = list(dict.fromkeys(r["scenario"] for r in summary))
     points = list(dict.fromkeys(r["point"] for r in summary))
-    if len(points) > 1 and all("=" in p and ", " not in p for p in points):
-        axis = points[0].split("=")[0]
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for scen in dict.fromkeys(r["scenario"] for r in summary):
-            for l in labels:
-                rows = [r for r in summary if r["scenario"] == scen and r["estimator"] == l]
-                try:
-                    xs = [float(r["point"].split("=")[1].strip('"')) for r in rows]
-                except ValueError:
-                    xs = list(range(len(rows)))
-                ax.errorbar(xs, [1e3 * float(r["rmse_x"]) for r in rows],
-                            yerr=[1e3 * float(r["rmse_x_ci"]) if r["rmse_x_ci"] not in ("nan", "") else 0
-                                  for r in rows], marker="o", capsize=2, label=f"{l} ({scen})")
+    many = len(points) > 4
+    fig, axes = panel_grid(len(scenarios), width=max(5.5, 0.45 * len(points) + 3), height=4.2,
+                           max_cols=1 if many else 2)
+    for ax, scen in zip(axes, scenarios):
+        if len(points) == 1:
+            data = [[1e3 * num(r["rmse_x"]) for r in metrics
+                     if r["scenario"] == scen and r["estimator"] == l] for l in labels]
+            bp = ax.boxplot(data, patch_artist=True)
+            for patch, l in zip(bp["boxes"], labels):
+                patch.set_facecolor(palette.colour(l))
+                patch.set_alpha(0.6)
+            ax.set_xticks(range(1, len(labels) + 1))
+            ax.set_xticklabels(labels, rotation=30, ha="right", fontsize=8)
+            ax.set_title(f"{scen}\ncondition: {short_condition(points[0])}; RMSE x per case [mm], "
+                         f"{seeds} seeds", fontsize=9)
+        else:
+            w = 0.8 / max(1, len(labels))
+            for k, l in enumerate(labels):
+                rows = {r["point"]: r for r in summary if r["scenario"] == scen and r["estimator"] == l}
+                xs = [i - 0.4 + (k + 0.5) * w for i, p in enumerate(points) if p in rows]
+                ys = [1e3 * num(rows[p]["rmse_x"]) for p in points if p in rows]
+                es = [0 if math.isnan(num(rows[p]["rmse_x_ci"])) else 1e3 * num(rows[p]["rmse_x_ci"])
+                      for p in points if p in rows]
+                ax.errorbar(xs, ys, yerr=es, fmt="o", ms=3.5, capsize=1.5, lw=0.8,
+                            color=palette.colour(l), label=l)
+            ax.set_xticks(range(len(points)))
+            ax.set_xticklabels([short_condition(p) for p in points], rotation=55 if many else 0,
+                               ha="right" if many else "center", fontsize=7 if many else 8)
+            ax.set_xlim(-0.6, len(points) - 0.4)
+            for i in range(1, len(points)):
+                ax.axvline(i - 0.5, color="0.85", lw=0.6, zorder=0)
+            ax.set_title(f"{scen}\nRMSE x against the true CoP [mm] per condition "
+                         f"(mean ± 95 % CI, {seeds} seeds)", fontsize=9)
+            ax.set_xlabel("condition")
+        ax.set_ylabel("RMSE x [mm]")
+        ax.set_ylim(bottom=0)
+        ax.grid(True, axis="y", alpha=0.3)
+    if len(points) > 1:
+        handles, names = axes[0].get_legend_handles_labels()
+        fig.legend(handles, names, loc="lower center", ncol=min(6, len(labels)), fontsize=8,
+                   bbox_to_anchor=(0.5, -0.02))
+        fig.tight_layout(rect=(0, 0.05, 1, 1))
+    else:
+        fig.tight_layout()
+    save(fig, out, "errors")
+
+
+def plot_sweep(out, summary, labels):
+    """Sweep curves when the sweep has one axis: RMSE x against its value."""
+    points = list(dict.fromkeys(r["point"] for r in summary))
+    if not (len(points) > 1 and all("=" in p and ", " not in p and " | " not in p for p in points)):
+        return
+    axis = points[0].split("=")[0]
+    scenarios = list(dict.fromkeys(r["scenario"] for r in summary))
+    fig, axes = panel_grid(len(scenarios))
+    for ax, scen in zip(axes, scenarios):
+        for l in labels:
+            rows = [r for r in summary if r["scenario"] == scen and r["estimator"] == l]
+            try:
+                xs = [float(r["point"].split("=")[1].strip('"')) for r in rows]
+            except ValueError:
+                xs = list(range(len(rows)))
+            ax.errorbar(xs, [1e3 * num(r["rmse_x"]) for r in rows],
+                        yerr=[0 if math.isnan(num(r["rmse_x_ci"])) else 1e3 * num(r["rmse_x_ci"])
+                              for r in rows], marker="o", capsize=2, label=l,
+                        color=palette.colour(l))
         ax.set_xlabel(axis)
         ax.set_ylabel("RMSE x [mm]")
+        ax.set_title(f"{scen}: RMSE x [mm] against {axis}", fontsize=9)
         ax.legend(fontsize=6)
-        save(fig, out, "sweep_" + axis.replace(".", "_"))
-    # Accuracy against warning lead time.
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for l in labels:
-        rows = [r for r in summary if r["estimator"] == l and r["lead_time"] not in ("nan", "")]
-        ax.scatter([float(r["lead_time"]) for r in rows], [1e3 * float(r["rmse_x"]) for r in rows], label=l)
-    ax.set_xlabel("warning lead time [s]")
-    ax.set_ylabel("RMSE x [mm]")
-    ax.legend(fontsize=7)
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    save(fig, out, "sweep_" + axis.replace(".", "_"))
+
+
+def plot_accuracy_vs_lead(out, summary, labels):
+    """Accuracy against lead time, one panel per scenario; missed events in their own band."""
+    scenarios = list(dict.fromkeys(r["scenario"] for r in summary))
+    fig, axes = panel_grid(len(scenarios))
+    for ax, scen in zip(axes, scenarios):
+        rows = [r for r in summary if r["scenario"] == scen]
+        with_event = [r for r in rows if int(r["events"]) > 0]
+        leads = [num(r["lead_time"]) for r in with_event if not math.isnan(num(r["lead_time"]))]
+        span = (max(leads) - min(leads)) if len(leads) > 1 else 1.0
+        x_missed = (min(leads) if leads else 0.0) - 0.25 * max(span, 0.2)
+        any_missed = False
+        for l in labels:
+            mine = [r for r in with_event if r["estimator"] == l]
+            warned = [r for r in mine if not math.isnan(num(r["lead_time"]))]
+            missed = [r for r in mine if math.isnan(num(r["lead_time"]))]
+            c = palette.colour(l)
+            if warned:
+                ax.scatter([num(r["lead_time"]) for r in warned],
+                           [1e3 * num(r["rmse_x"]) for r in warned], color=c, s=18, label=l)
+            if missed:
+                any_missed = True
+                ax.scatter([x_missed] * len(missed), [1e3 * num(r["rmse_x"]) for r in missed],
+                           color=c, marker="x", s=30, label=f"{l}: missed" if not warned else None)
+        if not with_event:
+            ax.text(0.5, 0.5, "no event in these cases\n(the machine stands):\nno lead time to plot",
+                    ha="center", va="center", transform=ax.transAxes, fontsize=9)
+            ax.set_xticks([])
+            ax.set_yticks([])
+        elif any_missed:
+            ax.axvspan(x_missed - 0.08 * max(span, 0.2), x_missed + 0.08 * max(span, 0.2),
+                       color="0.92", zorder=0)
+            ax.text(x_missed, 0.98, "missed", ha="center", va="top", fontsize=7,
+                    transform=ax.get_xaxis_transform())
+        ax.set_xlabel("warning lead time before the event [s]")
+        ax.set_ylabel("RMSE x [mm]")
+        n = len({r["point"] for r in with_event})
+        ax.set_title(f"{scen}: RMSE x [mm] against warning lead time [s]\n(one point per "
+                     f"estimator and condition with an event; such conditions: {n})", fontsize=9)
+        ax.grid(True, alpha=0.3)
+        if with_event:
+            ax.legend(fontsize=6)
+    fig.tight_layout()
     save(fig, out, "tradeoff")
+
+
+def main(d):
+    out = os.path.join(d, "plots")
+    os.makedirs(out, exist_ok=True)
+    model_half = None
+    case_dir = os.path.join(d, "cases")
+    cases = sorted(f for f in os.listdir(case_dir) if f.endswith(".json")) if os.path.isdir(case_dir) else []
+    infos = [json.load(open(os.path.join(case_dir, f))) for f in cases]
+    # Support half-length from the model copy (undercarriage.track_length).
+    for line in open(os.path.join(d, "model.yaml")):
+        s = line.strip()
+        if s.startswith("track_length:"):
+            model_half = 0.5 * float(s.split(":")[1].split("#")[0])
+    plot_series(d, out, infos, model_half)
+    metrics = [r for r in read_csv(os.path.join(d, "metrics.csv")) if r["status"] == "ok"]
+    labels = list(dict.fromkeys(r["estimator"] for r in metrics))
+    summary = read_csv(os.path.join(d, "summary.csv"))
+    seeds = max([int(r["seed_index"]) for r in metrics] + [0]) + 1
+    if metrics:
+        plot_errors(out, summary, metrics, labels, seeds)
+    if any(i.get("sweep_index", 0) != 0 for i in infos):  # a sweep, not only conditions
+        plot_sweep(out, summary, labels)
+    plot_accuracy_vs_lead(out, summary, labels)
 
 
 if __name__ == "__main__":
