@@ -9,7 +9,8 @@ kind: experiment
 name: fair_paper_sensors
 description: >
   Fair protocol, the paper's sensors: the paper's Tables 3 and 4, the gentle case and the gentle
-  case facing 10 deg uphill (test), tuned on other motions, postures, payloads and grounds (train).
+  case facing 10 deg uphill on a stiff and a soft mat (test: standing and tipping cells), tuned
+  on other motions, postures, payloads and mats (train).
 model: ../models/paper_scale.yaml
 scenarios:                    # the test set: the only cases tiplab run scores
   - file: scenarios/paper_table3_stable.yaml
@@ -32,6 +33,12 @@ scenarios:                    # the test set: the only cases tiplab run scores
 seeds: {base: 20261213, count: 10}
 train:                        # the tuning set: other motions, postures, payloads, grounds, seeds
   seeds: {base: 4242, count: 3}
+  conditions:                 # the train grounds: others than the test's
+    axes:
+      - name: ground
+        values:
+          - {label: mat 1.5e8, set: {model.ground: {type: elastic, stiffness: 1.5e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}
+          - {label: mat 1.25e8, set: {model.ground: {type: elastic, stiffness: 1.25e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}
   scenarios:
     - name: train_slow_large        # 0.8 Hz, phase-shifted arm, near the tipping amplitude
       duration: 3.0
@@ -67,7 +74,7 @@ train:                        # the tuning set: other motions, postures, payload
       output_rate: 1000
       drive: hydraulic
       integrator: {method: rk_merson, accuracy: 1.0e-6}
-      posture: {strokes: [0.020, 0.025, 0.020], swing_deg: 0}
+      posture: {strokes: [0.015, 0.030, 0.020], swing_deg: 0}
       commands:
         boom: {type: sinusoid, amplitude: 0.090, frequency: 1.4, phase_deg: 0}
         arm: {type: sinusoid, amplitude: 0.080, frequency: 1.4, phase_deg: 0}
@@ -75,6 +82,15 @@ train:                        # the tuning set: other motions, postures, payload
       swing: {amplitude_deg: 0, frequency: 0}
       ground: {slope_pitch_deg: 6.0, slope_roll_deg: 0, friction: true, damping: true}
       payload: {mass: 0, com: [0, 0, 0]}
+# The test grounds: the paper's scale machine tips on soft mats (docs/ground-truth.md), so the
+# test set holds standing and tipping cells (Table 3 stands on the stiff mat and tips on the mat,
+# Table 4 tips on both, the gentle cases stand): 4 scenarios x 2 grounds x 10 seeds.
+conditions:
+  axes:
+    - name: ground
+      values:
+        - {label: stiff mat 2e8, set: {model.ground: {type: elastic, stiffness: 2.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}
+        - {label: mat 1e8, set: {model.ground: {type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}}
 tuning:                       # J = margin RMSE + 0.02 FA/min + 1.0 missed/events - 0.05 lead [s]
   false_alarm_penalty: 0.02
   missed_penalty: 1.0
