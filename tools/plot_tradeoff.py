@@ -35,8 +35,10 @@ def main(folder, title=None):
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
     leads = [float(r["mean_lead_time"]) for r in rows if int(r["missed"]) < int(r["events"])]
     top = max(leads + [0.5])
-    band = -0.12 * top  # the "missed" band's height, below zero lead
-    for label in dict.fromkeys(r["estimator"] for r in rows):
+    labels = list(dict.fromkeys(r["estimator"] for r in rows))
+    band = -0.12 * top  # the "missed" band's centre, below zero lead; one row per estimator
+    row_step = 0.9 * abs(band) / max(1, len(labels))
+    for k, label in enumerate(labels):
         pts = [r for r in rows if r["estimator"] == label]
         c = palette.colour(label)
         warned = [r for r in pts if int(r["missed"]) < int(r["events"])]
@@ -59,22 +61,25 @@ def main(folder, title=None):
                 ax.annotate(r["threshold"], (xi, yi), fontsize=6, color=c,
                             xytext=(3, 2), textcoords="offset points")
         if never:
-            ax.plot([float(r["false_alarms_per_minute"]) for r in never], [band] * len(never), "x",
-                    color=c, ms=7, mew=1.5, label=None if warned else legend)
+            y_row = band + 0.45 * abs(band) - (k + 0.5) * row_step
+            ax.plot([float(r["false_alarms_per_minute"]) for r in never], [y_row] * len(never), "x",
+                    color=c, ms=6, mew=1.5, label=None if warned else legend)
     if events == 0:
         # No tip-over event in the scored cases: there is no lead time to trade; every warning
         # is a false alarm. Say so instead of drawing flat curves at zero.
         ax.set_title(f"{title}: warning trade-off, NO events in the test cases\n"
                      "(lead time undefined; every warning is a false alarm)", fontsize=9)
     else:
-        ax.axhspan(1.8 * band, 0.5 * band, color="0.92", zorder=0)
+        ax.axhspan(1.55 * band, 0.45 * band, color="0.92", zorder=0)
         ax.text(0.99, band, "missed: no warning before any event ", ha="right", va="center",
                 fontsize=7, color="0.3", transform=ax.get_yaxis_transform())
-        ax.set_ylim(1.8 * band, 1.1 * top)
+        ax.set_ylim(1.6 * band, 1.1 * top)
         ax.set_title(f"{title}: warning lead time against false alarms, test set\n"
                      f"(threshold on the normalised margin along each curve; {events} events)",
                      fontsize=9)
-    ax.set_xlabel("false alarms per minute [1/min]")
+    ax.set_xscale("symlog", linthresh=1.0)  # the low false-alarm rates matter: spread them
+    ax.set_xlim(left=-0.2)
+    ax.set_xlabel("false alarms per minute [1/min] (linear below 1, logarithmic above)")
     ax.set_ylabel("mean lead time of the warned events [s]")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
