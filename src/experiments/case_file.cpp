@@ -38,6 +38,7 @@ Json ReadExperimentJson(const std::string& path) {
   (void)f.string("hash");
   (void)f.count("cases");
   if (f.has("paper_claims")) (void)f.boolean("paper_claims");
+  if (f.has("comparison_claims")) (void)f.boolean("comparison_claims");
   return j;
 }
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "dynamics/tip_events.h"
+#include "truth/tip_events.h"
 #include "experiments/metrics.h"
 
 namespace tiplab {

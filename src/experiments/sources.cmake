@@ -6,6 +6,7 @@ target_sources(tiplab_experiments PRIVATE
   experiments/case_result.cpp
   experiments/json_fields.cpp
   experiments/claims.cpp
+  experiments/comparison_claims.cpp
   experiments/experiment.cpp
   experiments/external_estimates.cpp
   experiments/metrics.cpp
