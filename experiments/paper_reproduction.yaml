@@ -7,7 +7,8 @@ name: paper_reproduction
 description: >
   SCZMP paper, Tables 3 and 4, on models/paper_scale.yaml; joint-acceleration noise of
   2 rad/s^2 (1 sigma) on each joint, 3 seeds; sensors at 100 Hz; every claim judged over a
-  condition matrix of grounds, input frequencies and contact refinements.
+  condition matrix of grounds, input frequencies and contact refinements, with the paper's
+  idealised sensors (its claims) and the realistic sensor set beside them.
 model: ../models/paper_scale.yaml
 scenarios:
   - file: scenarios/paper_table3_stable.yaml
@@ -42,11 +43,32 @@ metrics:
   warning_horizon: 1.0        # an episode ended over 1 s before the event is a false alarm
 seeds: {base: 20261213, count: 3}     # few seeds: the matrix, not the noise, is what varies
 # The parameters the paper leaves open, as a condition matrix (docs/experiments.md, "Condition
-# matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions. The first value of
-# the ground and frequency axes is the model's and scenarios' own, so condition C0 is the
-# unmodified case (the one plotted).
+# matrix"): every claim is judged in each of the 5 x 2 x 2 = 20 conditions of each sensor set
+# (C0-C19 the paper's, C20-C39 the realistic set beside it; the ground truths are shared). The
+# first value of the ground and frequency axes is the model's and scenarios' own, so condition C0
+# is the unmodified case (the one plotted).
 conditions:
   axes:
+    - name: sensors            # the paper's idealisation (its claims are judged on it) and, beside
+      values:                  # it, the realistic set of the fair benchmark (docs/estimators.md)
+        - {label: paper, set: {}}
+        - label: realistic     # what a machine carries; values as experiments/fair_realistic.yaml
+          set:
+            sensors:
+              set: realistic
+              sample_rate: 100
+              strokes: {noise: 2.0e-5, resolution: 1.0e-5, bias_sigma: 1.0e-4, latency: 0.005, sample_rate: 100}
+              imus: {at: [undercarriage, upper, boom, arm], accel_bias_sigma: 0.02, accel_scale_sigma: 0.002,
+                     accel_noise_density: 6.0e-4, gyro_bias_sigma: 5.0e-4, gyro_noise_density: 1.5e-4,
+                     bandwidth_hz: 40}
+              swing_encoder: {noise: 1.0e-4, resolution: 1.5e-4}
+              pressures: {enabled: true, noise: 5.0e4, range: 4.0e7}
+            # no measured accelerations: differentiated strokes, and the link gyros for ours
+            estimators.zmp.accel_source: differentiate
+            estimators.sczmp.accel_source: differentiate
+            estimators.kalman_zmp.kalman: {length_sigma: 2.0e-5, use_gyro_rates: true}
+            estimators.kalman_zmp_imu.kalman: {length_sigma: 2.0e-5, use_gyro_rates: true, use_imu: true}
+            estimators.kalman_zmp_rocking.kalman: {length_sigma: 2.0e-5, use_gyro_rates: true, use_imu: true, base_rocking: true}
     - name: ground             # grounds by name (docs/model.md, "Grounds")
       values:
         - {label: rigid, set: {}}                                          # the model's own: the lab floor
