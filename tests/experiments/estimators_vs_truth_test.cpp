@@ -153,11 +153,17 @@ TEST(EstimatorsVsTruth, BaseRockingAddsNothingWhenTheBaseDoesNotTurn) {
   }
 }
 
-// On the paper's Table 4 inputs (kinematic drive; the base rocks hard before the machine tips),
-// scored by the experiments' own metric while the true CoP is interior: tilting gravity by the IMU
-// beats SCZMP, and adding the base's rotation from the IMU rates beats both.
+// On the paper's Table 4 inputs (kinematic drive) on the stiff mat of the paper reproduction
+// (2e8 Pa/m, where the paper's outcome holds: the base rocks hard before the machine tips; on the
+// bundled rigid floor it barely rocks, pitch < 0.1 deg, and there is nothing to estimate), scored
+// by the experiments' own metric while the true CoP is interior: tilting gravity by the IMU beats
+// SCZMP, and adding the base's rotation from the IMU rates beats both.
 TEST(EstimatorsVsTruth, BaseRockingFromTheImuBeatsSczmpWhereTheBaseRocks) {
-  const ExcavatorModel m = testing::BundledModel("paper_scale");
+  ExcavatorModel m = testing::BundledModel("paper_scale");
+  m.ground.type = GroundType::kElastic;
+  m.ground.stiffness = 2.0e8;
+  m.ground.exponent = 1.0;
+  m.ground.damping = 20.0;
   Scenario sc = LoadScenarioFile(
       std::string(TIPLAB_SOURCE_DIR) + "/experiments/scenarios/paper_table4_unstable.yaml", m);
   sc.drive = DriveMode::kKinematic;

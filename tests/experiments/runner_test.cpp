@@ -245,7 +245,8 @@ TEST_F(RunnerTest, ConditionMatrixCrossesTheSweepPoints) {
   for (const auto& e : fs::directory_iterator(dir("c") + "/truth")) truths += e.is_regular_file();
   EXPECT_EQ(truths, 4u);
   EXPECT_THAT(Slurp(dir("c") + "/summary.md"),
-              HasSubstr("| ground=b | scenario.commands.boom.amplitude=0.08, "
+              // A '|' inside a cell is escaped: unescaped it would split the Markdown table.
+              HasSubstr("| ground=b \\| scenario.commands.boom.amplitude=0.08, "
                         "sensors.joint_accel_noise=2.0 | cog |"));
 }
 
