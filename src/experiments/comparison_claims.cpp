@@ -5,6 +5,7 @@
 #include <map>
 #include <utility>
 
+#include "common/text_escape.h"
 #include "experiments/claim_verdicts.h"
 
 namespace tiplab {
@@ -71,8 +72,12 @@ std::string ComparisonClaims(const SummaryTable &table, const std::vector<CaseRe
       Cell c;
       c.scenario = r.scenario_index;
       c.point = r.point_index;
-      c.label =
-          r.scenario + (r.condition.empty() || r.condition == "default" ? "" : ", " + r.condition);
+      // The cell's inputs: its scenario and sweep point (the condition, and the sweep values
+      // when the experiment sweeps), without the names of an experiment that has neither.
+      std::string where = r.point;
+      if (where == "default" || where == "base") where.clear();
+      if (where.rfind("default | ", 0) == 0) where = where.substr(10);
+      c.label = MarkdownCell(r.scenario + (where.empty() ? "" : ", " + where));
       c.id = "c" + std::to_string(cells.size() + 1);
       cells.push_back(c);
     }
