@@ -4,9 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh opt
-# fair_*: the fair protocol (docs/experiments.md); their tuned parameters are inputs under
+# fair_*, load_sensing: the fair protocol (docs/experiments.md); their tuned parameters are inputs under
 # experiments/tuned/ (retune with tiplab tune only when the train set or the grids change).
-for exp in paper_reproduction monte_carlo_small fair_realistic fair_paper_sensors; do
+for exp in paper_reproduction monte_carlo_small fair_realistic fair_paper_sensors load_sensing; do
   tmp="$(mktemp -d)"
   ./build/opt/tiplab run "experiments/$exp.yaml" --out "$tmp/$exp" --quiet
   rm -rf "results/$exp"
