@@ -72,21 +72,27 @@ const Fixture& TheFixture() {
   return f;
 }
 
+// One update per iteration over `stream`, cycled; the estimator restarts at each wrap so every
+// sample is seen in its stream's order.
+void UpdateOver(benchmark::State& state, Estimator& est, const std::vector<SensorSample>& stream) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Estimate e = est.update(stream[i]);
+    benchmark::DoNotOptimize(e);
+    if (++i == stream.size()) {
+      i = 0;
+      est.reset();
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_Update(benchmark::State& state, std::string name, AccelSource source) {
   const Fixture& f = TheFixture();
   EstimatorParams p;
   p.accel_source = source;
   auto est = MakeEstimator(name, p, f.kin);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Estimate e = est->update(f.stream[i]);
-    benchmark::DoNotOptimize(e);
-    if (++i == f.stream.size()) {
-      i = 0;
-      est->reset();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  UpdateOver(state, *est, f.stream);
 }
 
 // The realistic set's estimators (issue 11 aim: SCZMP under 1 us, the fused one under 5 us).
@@ -96,16 +102,7 @@ void BM_UpdateRealistic(benchmark::State& state, std::string name, bool fused) {
   p.accel_source = AccelSource::kDifferentiate;
   p.kalman.use_gyro_rates = p.kalman.use_imu = p.kalman.base_rocking = fused;
   auto est = MakeEstimator(name, p, f.kin);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Estimate e = est->update(f.realistic[i]);
-    benchmark::DoNotOptimize(e);
-    if (++i == f.realistic.size()) {
-      i = 0;
-      est->reset();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  UpdateOver(state, *est, f.realistic);
 }
 BENCHMARK_CAPTURE(BM_UpdateRealistic, sczmp, std::string("sczmp"), false);
 
@@ -117,16 +114,7 @@ void BM_LoadSensing(benchmark::State& state, bool dynamics) {
   p.load_sensing.dynamics = dynamics;
   p.load_sensing.filter_enabled = dynamics;
   auto est = MakeEstimator("load_sensing", p, f.kin);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Estimate e = est->update(f.realistic[i]);
-    benchmark::DoNotOptimize(e);
-    if (++i == f.realistic.size()) {
-      i = 0;
-      est->reset();
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  UpdateOver(state, *est, f.realistic);
 }
 BENCHMARK_CAPTURE(BM_LoadSensing, static, false);
 BENCHMARK_CAPTURE(BM_LoadSensing, motion_filtered, true);

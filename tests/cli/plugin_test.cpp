@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "../common/run_tiplab.h"
 
 namespace tiplab {
 namespace {
@@ -20,14 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kTiplab = std::string(TIPLAB_BINARY_DIR) + "/tiplab";
 const std::string kExperiment =
     std::string(TIPLAB_SOURCE_DIR) + "/tests/cli/data/plugin_experiment.yaml";
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = testing::TiplabResult;
 
 class Plugin : public ::testing::Test {
  protected:
@@ -42,15 +37,9 @@ class Plugin : public ::testing::Test {
 
   // tiplab run on the plug-in experiment with the given --plugin options.
   Result Run(const std::string& plugin_args) {
-    const fs::path log = root_ / "log.txt";
-    const std::string cmd = kTiplab + " run " + kExperiment + " --out " + (root_ / "out").string() +
-                            " --threads 1 --quiet --no-plots " + plugin_args + " > " +
-                            log.string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+    return testing::RunTiplab("run " + kExperiment + " --out " + (root_ / "out").string() +
+                                  " --threads 1 --quiet --no-plots " + plugin_args,
+                              (root_ / "log.txt").string());
   }
 
   fs::path root_;

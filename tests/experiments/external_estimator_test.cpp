@@ -3,10 +3,8 @@
 // gets the run's metrics exactly, and bad estimate files are clear errors with exit code 2.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -20,24 +18,21 @@
 #include "experiments/experiment.h"
 #include "sensors/sensor_csv.h"
 
+#include "../common/run_tiplab.h"
+
 namespace tiplab {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kTiplab = std::string(TIPLAB_BINARY_DIR) + "/tiplab";
 const std::string kExperiment =
     std::string(TIPLAB_SOURCE_DIR) + "/tests/experiments/data/external_experiment.yaml";
 
-struct Result {
-  int exit_code;
-  std::string output;
-};
+using Result = testing::TiplabResult;
 
 Result Sh(const std::string& args, const fs::path& log) {
-  const int status = std::system((kTiplab + " " + args + " > " + log.string() + " 2>&1").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadWholeFile(log.string())};
+  return testing::RunTiplab(args, log.string());
 }
 
 class External : public ::testing::Test {
