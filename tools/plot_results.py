@@ -117,14 +117,18 @@ def plot_errors(out, summary, metrics, labels, seeds):
                          f"{seeds} seeds", fontsize=9)
         else:
             w = 0.8 / max(1, len(labels))
+            drawn = []
             for k, l in enumerate(labels):
                 rows = {r["point"]: r for r in summary if r["scenario"] == scen and r["estimator"] == l}
                 xs = [i - 0.4 + (k + 0.5) * w for i, p in enumerate(points) if p in rows]
                 ys = [1e3 * num(rows[p]["rmse_x"]) for p in points if p in rows]
                 es = [0 if math.isnan(num(rows[p]["rmse_x_ci"])) else 1e3 * num(rows[p]["rmse_x_ci"])
                       for p in points if p in rows]
-                ax.errorbar(xs, ys, yerr=es, fmt="o", ms=3.5, capsize=1.5, lw=0.8,
+                # Lower bars stop short of zero so that they stay drawable on a log axis.
+                lo = [min(e, 0.9 * y) if y > 0 else 0 for e, y in zip(es, ys)]
+                ax.errorbar(xs, ys, yerr=[lo, es], fmt="o", ms=3.5, capsize=1.5, lw=0.8,
                             color=palette.colour(l), label=l)
+                drawn.extend(y for y in ys if y > 0 and math.isfinite(y))
             ax.set_xticks(range(len(points)))
             ax.set_xticklabels([short_condition(p) for p in points], rotation=55 if many else 0,
                                ha="right" if many else "center", fontsize=7 if many else 8)
@@ -134,8 +138,15 @@ def plot_errors(out, summary, metrics, labels, seeds):
             ax.set_title(f"{scen}\nRMSE x against the true CoP [mm] per condition "
                          f"(mean ± 95 % CI, {seeds} seeds)", fontsize=9)
             ax.set_xlabel("condition")
-        ax.set_ylabel("RMSE x [mm]")
-        ax.set_ylim(bottom=0)
+        # A run-away estimate (thousands of mm) would flatten every other point to the axis:
+        # past a 30x spread between the largest and the median point the axis is logarithmic.
+        spread = len(points) > 1 and drawn and max(drawn) > 30 * sorted(drawn)[len(drawn) // 2]
+        if spread:
+            ax.set_yscale("log")
+            ax.set_ylabel("RMSE x [mm] (log scale)")
+        else:
+            ax.set_ylabel("RMSE x [mm]")
+            ax.set_ylim(bottom=0)
         ax.grid(True, axis="y", alpha=0.3)
     if len(points) > 1:
         handles, names = axes[0].get_legend_handles_labels()
