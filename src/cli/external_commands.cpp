@@ -1,20 +1,26 @@
 // tiplab sensors / tiplab score: the door for estimators in any language (docs/sensor-csv.md).
 // `sensors` writes the sensor streams of one case of a run as CSV, seeded as in the run;
 // `score` reads an estimate series computed elsewhere and scores it against that case's truth
-// with the metrics of the built-in estimators (EvaluateEstimator), beside theirs.
+// with the metrics of the built-in estimators (EvaluateEstimator), beside theirs; `--add` puts
+// the scores into the run's case files and re-renders its tables and claims.
 #include <fmt/format.h>
 
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/plugin_loader.h"
 #include "common/files.h"
 #include "common/input_error.h"
 #include "estimation/estimator_factory.h"
 #include "experiments/case_replay.h"
+#include "experiments/case_file.h"
 #include "experiments/case_result.h"
+#include "experiments/estimator_model_json.h"
 #include "experiments/external_estimates.h"
+#include "experiments/external_scores.h"
 #include "experiments/metrics.h"
+#include "experiments/report.h"
 #include "experiments/runner.h"
 #include "sensors/sensor_csv.h"
 
@@ -30,28 +36,97 @@ std::string TableRow(const EstimatorMetrics& m) {
                      m.warnings.false_alarms);
 }
 
+// --case: an index, or "all" (every case of the run).
+std::vector<long> SelectCases(const std::string& dir, const std::string& sel) {
+  const std::size_t count = ReadExperimentJson(dir + "/experiment.json")["cases"].get<std::size_t>();
+  std::vector<long> out;
+  if (sel == "all") {
+    for (std::size_t i = 0; i < count; ++i) out.push_back(static_cast<long>(i));
+    return out;
+  }
+  std::size_t used = 0;
+  long index = -1;
+  try {
+    index = std::stol(sel, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != sel.size()) {
+    throw InputError(SourceLocation{}, "--case", "expected a case index or 'all', got '" + sel + "'");
+  }
+  out.push_back(index);  // range checked by ReplayCase
+  return out;
+}
+
+// A path for case `index`: "{case}" replaced by the index. With --case all the path must have it
+// (else every case would overwrite one file).
+std::string CasePath(const std::string& pattern, long index, bool all, const char* option) {
+  const std::string key = "{case}";
+  const auto at = pattern.find(key);
+  if (at == std::string::npos) {
+    if (all) {
+      throw InputError(SourceLocation{}, option,
+                       "with --case all the path must contain {case} (replaced by the index), "
+                       "got '" + pattern + "'");
+    }
+    return pattern;
+  }
+  std::string out = pattern;
+  for (auto p = out.find(key); p != std::string::npos; p = out.find(key, p)) {
+    out.replace(p, key.size(), std::to_string(index));
+  }
+  return out;
+}
+
+void AddPluginOption(CLI::App* cmd, std::vector<std::string>* plugins) {
+  cmd->add_option("--plugin", *plugins,
+                  "estimator plug-in the run used (shared module, estimation/plugin.h); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 }  // namespace
 
 Action AddSensorsCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sensors", "Write the sensor streams of one case of a run as CSV (seeded as in the run)");
   struct Opts {
-    std::string dir, out;
-    long case_id = 0;
+    std::string dir, out, model_json, case_sel = "0";
+    std::vector<std::string> plugins;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("dir", o->dir, "results folder of `tiplab run`")->required();
-  cmd->add_option("--case", o->case_id, "case index (default 0)");
-  cmd->add_option("--out", o->out, "CSV file to write")->required();
+  cmd->add_option("--case", o->case_sel, "case index, or 'all' (default 0)");
+  cmd->add_option("--out", o->out, "CSV file to write ({case} is replaced by the case index)")
+      ->required();
+  cmd->add_option("--model-json", o->model_json,
+                  "also write the estimator's model as JSON (docs/sensor-csv.md)");
+  AddPluginOption(cmd, &o->plugins);
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
-    const ReplayedCase r = ReplayCase(o->dir, o->case_id);
-    WriteFileAtomically(o->out, SensorCsv(r.prepared.samples));
-    std::cout << fmt::format(
-        "sensors: case {} ({}, seed {}): {} samples at {} Hz -> {}\n"
-        "  estimator model: {}/estimator_model.yaml\n",
-        o->case_id, r.prepared.inputs.scenario.name, r.prepared.inputs.seed,
-        r.prepared.samples.size(), r.prepared.inputs.sensors.sample_rate, o->out, o->dir);
+    for (const std::string& p : o->plugins) (void)LoadPlugin(p);
+    const bool all = o->case_sel == "all";
+    const std::vector<long> cases = SelectCases(o->dir, o->case_sel);
+    (void)CasePath(o->out, 0, all, "--out");  // refused before any simulation
+    for (const long index : cases) {
+      const ReplayedCase r = ReplayCase(o->dir, index);
+      const std::string out = CasePath(o->out, index, all, "--out");
+      WriteFileAtomically(out, SensorCsv(r.prepared.samples));
+      std::cout << fmt::format("sensors: case {} ({}, seed {}): {} samples at {} Hz -> {}\n",
+                               index, r.prepared.inputs.scenario.name, r.prepared.inputs.seed,
+                               r.prepared.samples.size(), r.prepared.inputs.sensors.sample_rate,
+                               out);
+      if (!o->model_json.empty() && index == cases.front()) {
+        // One estimator model per run (estimator_model.yaml): the first case's stands for all.
+        WriteFileAtomically(o->model_json,
+                            EstimatorModelJson(r.prepared.inputs.estimator_model).dump(1) + "\n");
+        std::cout << "  estimator model -> " << o->model_json << "\n";
+      }
+    }
+    if (o->model_json.empty()) {
+      std::cout << fmt::format("  estimator model: {}/estimator_model.yaml (--model-json for JSON)\n",
+                               o->dir);
+    }
     return 0;
   };
 }
@@ -60,42 +135,79 @@ Action AddScoreCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "score", "Score an estimate series (CSV: t, x, y[, warning][, valid]) against a run's truth");
   struct Opts {
-    std::string dir, csv, label, out;
-    long case_id = 0;
+    std::string dir, csv, label, out, case_sel = "0";
+    bool add = false, no_plots = false;
+    std::vector<std::string> plugins;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("dir", o->dir, "results folder of `tiplab run`")->required();
-  cmd->add_option("estimate", o->csv, "estimate CSV, one row per sensor sample")->required();
+  cmd->add_option("estimate", o->csv,
+                  "estimate CSV, one row per sensor sample ({case} is replaced by the case index)")
+      ->required();
   cmd->add_option("--label", o->label, "name of the estimator in the scores")->required();
-  cmd->add_option("--case", o->case_id, "case index (default 0)");
-  cmd->add_option("--out", o->out, "also write the metrics as JSON (the case file's form)");
+  cmd->add_option("--case", o->case_sel, "case index, or 'all' (default 0)");
+  cmd->add_option("--out", o->out,
+                  "also write the metrics as JSON (the case file's form; {case} as above)");
+  cmd->add_flag("--add", o->add,
+                "add the scores to the run's case files and re-render its tables and claims");
+  cmd->add_flag("--no-plots", o->no_plots, "with --add: skip the matplotlib plots");
+  AddPluginOption(cmd, &o->plugins);
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     if (o->label.empty()) throw InputError(SourceLocation{}, "--label", "must not be empty");
-    const ReplayedCase r = ReplayCase(o->dir, o->case_id);
-    const PreparedCase& c = r.prepared;
-    std::vector<double> times;
-    for (const SensorSample& s : c.samples) times.push_back(s.time);
-    const std::vector<Estimate> est = ParseEstimateCsv(
-        ReadWholeFile(o->csv), o->csv, times, SupportOf(c.inputs.estimator_model));
-    const EstimatorMetrics m = EvaluateEstimator(o->label, *c.truth, c.stride, est,
-                                                 c.inputs.model, c.inputs.metrics, c.event_time);
-    std::cout << fmt::format("score: case {} ({}), event {}\n", o->case_id,
-                             c.inputs.scenario.name,
-                             c.event_time >= 0 ? fmt::format("at {:.3f} s", c.event_time)
-                                               : std::string("none"));
-    std::cout << fmt::format("{:<16} {:>7} {:>9} {:>9} {:>9} {:>9} {:>7} {:>6} {:>6}\n", "estimator",
-                             "samples", "rmse_x", "rmse_y", "p95_x", "p95_y", "lead", "missed",
-                             "false");
-    std::cout << TableRow(m) << "\n";
-    // The run's own estimators on the same case, scored the same way.
-    for (const ResolvedEstimator& re : c.inputs.estimators) {
-      std::cout << TableRow(EvaluateEstimator(re.label, *c.truth, c.stride,
-                                              RunEstimatorOn(c, re.name, re.params),
-                                              c.inputs.model, c.inputs.metrics, c.event_time))
-                << "\n";
+    for (const std::string& p : o->plugins) (void)LoadPlugin(p);
+    const bool all = o->case_sel == "all";
+    const std::vector<long> cases = SelectCases(o->dir, o->case_sel);
+    (void)CasePath(o->csv, 0, all, "estimate");
+    if (!o->out.empty()) (void)CasePath(o->out, 0, all, "--out");
+    const std::size_t case_count =
+        ReadExperimentJson(o->dir + "/experiment.json")["cases"].get<std::size_t>();
+    for (const long index : cases) {
+      const ReplayedCase r = ReplayCase(o->dir, index);
+      const PreparedCase& c = r.prepared;
+      if (!all) {
+        std::cout << fmt::format("score: case {} ({}), event {}\n", index, c.inputs.scenario.name,
+                                 c.event_time >= 0 ? fmt::format("at {:.3f} s", c.event_time)
+                                                   : std::string("none"));
+      }
+      if (index == cases.front()) {
+        std::cout << fmt::format(
+            "{:<5} {:<16} {:>7} {:>9} {:>9} {:>9} {:>9} {:>7} {:>6} {:>6}\n", "case", "estimator",
+            "samples", "rmse_x", "rmse_y", "p95_x", "p95_y", "lead", "missed", "false");
+      }
+      std::vector<double> times;
+      for (const SensorSample& s : c.samples) times.push_back(s.time);
+      const std::string csv = CasePath(o->csv, index, all, "estimate");
+      const std::vector<Estimate> est = ParseEstimateCsv(
+          ReadWholeFile(csv), csv, times, SupportOf(c.inputs.estimator_model));
+      const EstimatorMetrics m = EvaluateEstimator(o->label, *c.truth, c.stride, est,
+                                                   c.inputs.model, c.inputs.metrics, c.event_time);
+      std::cout << fmt::format("{:<5} {}\n", index, TableRow(m));
+      std::vector<std::string> run_labels;
+      for (const ResolvedEstimator& re : c.inputs.estimators) {
+        run_labels.push_back(re.label);
+        if (all) continue;  // one case: the run's own estimators beside it, scored the same way
+        std::cout << fmt::format(
+            "{:<5} {}\n", index,
+            TableRow(EvaluateEstimator(re.label, *c.truth, c.stride,
+                                       RunEstimatorOn(c, re.name, re.params), c.inputs.model,
+                                       c.inputs.metrics, c.event_time)));
+      }
+      if (!o->out.empty()) {
+        WriteFileAtomically(CasePath(o->out, index, all, "--out"),
+                            EstimatorMetricsJson(m).dump(1) + "\n");
+      }
+      if (o->add) AddExternalScore(o->dir, static_cast<std::size_t>(index), case_count, m, run_labels);
     }
-    if (!o->out.empty()) WriteFileAtomically(o->out, EstimatorMetricsJson(m).dump(1) + "\n");
+    if (o->add) {
+      ReportOptions rep;
+      rep.plots = !o->no_plots;
+      const ReportSummary sum = WriteReport(o->dir, rep);
+      std::cout << fmt::format("report: {} of {} cases -> {}/", sum.cases_present,
+                               sum.cases_expected, o->dir);
+      for (const auto& f : sum.files) std::cout << " " << f;
+      std::cout << "\n";
+    }
     return 0;
   };
 }

@@ -8,7 +8,9 @@ target_sources(tiplab_experiments PRIVATE
   experiments/claims.cpp
   experiments/comparison_claims.cpp
   experiments/experiment.cpp
+  experiments/estimator_model_json.cpp
   experiments/external_estimates.cpp
+  experiments/external_scores.cpp
   experiments/metrics.cpp
   experiments/output_files.cpp
   experiments/protocol.cpp

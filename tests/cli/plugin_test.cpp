@@ -65,6 +65,31 @@ TEST_F(Plugin, RegisteredEstimatorRunsAndScoresLikeTheSameBuiltInAlgorithm) {
   EXPECT_GT(est[1].at("samples").get<int>(), 0);
 }
 
+// sensors and score make the case again, the plug-in's estimator included: they need --plugin
+// as the run did, and refuse the folder without it.
+TEST_F(Plugin, SensorsAndScoreOfAPluginRunTakeThePlugin) {
+  ASSERT_EQ(Run(std::string("--plugin ") + TIPLAB_GOOD_PLUGIN).exit_code, 0);
+  const std::string out = (root_ / "out").string(), csv = (root_ / "s.csv").string();
+  const std::string log = (root_ / "log2.txt").string();
+  const Result without = testing::RunTiplab("sensors " + out + " --out " + csv, log);
+  EXPECT_EQ(without.exit_code, 2) << without.output;
+  EXPECT_THAT(without.output, HasSubstr("plugin_cog"));
+  const std::string plugin = std::string(" --plugin ") + TIPLAB_GOOD_PLUGIN;
+  const Result with = testing::RunTiplab("sensors " + out + " --out " + csv + plugin, log);
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  // Score a constant estimate at the origin: the plug-in's own row is printed beside it.
+  std::ifstream in(csv);
+  std::string line, est = "t,x,y\n";
+  std::getline(in, line);
+  while (std::getline(in, line)) est += line.substr(0, line.find(',')) + ",0,0\n";
+  std::ofstream(root_ / "e.csv") << est;
+  const Result score = testing::RunTiplab(
+      "score " + out + " " + (root_ / "e.csv").string() + " --label origin" + plugin, log);
+  ASSERT_EQ(score.exit_code, 0) << score.output;
+  EXPECT_THAT(score.output, HasSubstr("plugin_cog"));
+  EXPECT_THAT(score.output, HasSubstr("origin"));
+}
+
 TEST_F(Plugin, WithoutThePluginTheNameIsUnknown) {
   const Result r = Run("");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -181,7 +181,7 @@ TEST_F(BadEstimate, NotARunFolder) {
   const Result r = Sh("sensors " + root_.string() + " --out " + (root_ / "x.csv").string(),
                       root_ / "notrun.log");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("no experiment.json"));
+  EXPECT_THAT(r.output, HasSubstr("experiment.json: missing (is this a results folder"));
 }
 
 }  // namespace
