@@ -185,6 +185,9 @@ target_compile_definitions(plugin_tests PRIVATE
 # tiplab sensors / score: estimators outside tiplab through CSV.
 tiplab_add_test(external_estimator_tests quick experiments/external_estimator_test.cpp)
 add_dependencies(external_estimator_tests tiplab_cli)
+# examples/python_cog scored into a run (tiplab sensors --case all --model-json, score --add).
+tiplab_add_test(python_cog_tests quick examples/python_cog_test.cpp)
+add_dependencies(python_cog_tests tiplab_cli)
 
 tiplab_add_test(input_fuzz_tests quick experiments/input_fuzz_test.cpp)
 tiplab_add_test(case_file_tests quick experiments/case_file_test.cpp common/files_test.cpp)
