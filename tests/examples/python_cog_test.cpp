@@ -1,7 +1,7 @@
 // examples/python_cog (issue 16 item 3): the CoG estimator written in Python from the documents,
 // fed the sensor CSV and the estimator-model JSON of `tiplab sensors --case all --model-json`,
 // scored into the run with `tiplab score --case all --add`, gets the built-in CoG's metrics in
-// every case; and `--add` itself: it re-renders the tables, replaces its own earlier scores and
+// every case; and `--add` itself: it re-renders the tables and claims, replaces its own earlier scores and
 // refuses the run's labels and a pattern without {case}.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -130,6 +130,8 @@ TEST_F(PythonCog, ScoredIntoTheRunItGetsTheBuiltInCogsMetrics) {
   const std::string summary = ReadWholeFile(Run() + "/summary.md");
   EXPECT_THAT(summary, HasSubstr("| tiny | base | pycog | 2 |")) << summary;
   EXPECT_THAT(ReadWholeFile(Run() + "/metrics.csv"), HasSubstr(",pycog,ok,"));
+  // The experiment has a train set: the comparison claims judge the added estimator too.
+  EXPECT_THAT(ReadWholeFile(Run() + "/claims.md"), HasSubstr("`pycog` is more accurate than SCZMP"));
 
   // Scoring again replaces the earlier scores instead of adding a second entry.
   const auto again = Sh("score " + Run() + " " + Path("pycog_{case}.csv") +
