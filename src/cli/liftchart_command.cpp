@@ -65,7 +65,7 @@ ExcavatorModel WithGround(const std::string& model_file, const std::string& grou
     g["stiffness"] = k;
     g["exponent"] = 1.0;
     g["damping"] = 20.0;
-  } else if (FindSoil(ground) != nullptr) {
+  } else if (LookUpSoil(ground) != nullptr) {
     g["type"] = "soil";
     g["name"] = ground;
     g["damping"] = 20.0;

@@ -47,7 +47,7 @@ const std::vector<SoilProperties>& SoilTable() {
   return table;
 }
 
-const SoilProperties* FindSoil(const std::string& name) {
+const SoilProperties* LookUpSoil(const std::string& name) {
   for (const SoilProperties& s : SoilTable()) {
     if (name == s.name) return &s;
   }

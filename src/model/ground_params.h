@@ -48,7 +48,7 @@ struct SoilProperties {
   double shear_modulus; // Janosi-Hanamoto shear deformation modulus K [m]
 };
 const std::vector<SoilProperties>& SoilTable();
-const SoilProperties* FindSoil(const std::string& name);  // nullptr when unknown
+const SoilProperties* LookUpSoil(const std::string& name);  // nullptr when unknown
 std::string SoilNames();                                   // "dry_sand, sandy_loam_15, ..."
 
 // Elastic unloading/reloading stiffness of the plastic soils (SCM's value; reference-data s. 7).

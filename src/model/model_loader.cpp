@@ -187,7 +187,7 @@ GroundParams ReadGround(const Section& s, const ExcavatorModel& m) {
   } else if (type == "soil") {
     g.type = GroundType::kSoil;
     g.soil = s.text("name");
-    const SoilProperties* soil = FindSoil(g.soil);
+    const SoilProperties* soil = LookUpSoil(g.soil);
     if (soil == nullptr) {
       s.map().get("name").fail("unknown soil '" + g.soil + "'; the soils are: " + SoilNames());
     }

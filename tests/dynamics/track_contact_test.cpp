@@ -180,7 +180,7 @@ TEST(TrackContact, BekkerPlateOnEverySoil) {
   ASSERT_EQ(SoilTable().size(), std::size(rows));
   const double b = 0.04, area = 2 * 0.2 * b;
   for (const Row& r : rows) {
-    const SoilProperties* s = FindSoil(r.name);
+    const SoilProperties* s = LookUpSoil(r.name);
     ASSERT_NE(s, nullptr) << r.name;
     GroundParams g;
     g.type = GroundType::kSoil;
