@@ -120,7 +120,7 @@ LiftPointResult LiftChartCalculator::evaluateAt(const LiftPosture& posture,
   for (int i = 0; i < kNumBodies; ++i) {
     if (i == static_cast<int>(BodyIndex::kBucket) && !options_.with_bucket) continue;
     mass += kin_.masses()[i];
-    moment += kin_.masses()[i] * bodies[i].p;
+    moment += kin_.masses()[i] * bodies[i].com;
   }
   const Eigen::Vector3d com_U = moment / mass;
   const Eigen::Vector3d load_U = loadPointInU(j, swing);

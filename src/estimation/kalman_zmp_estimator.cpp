@@ -155,8 +155,8 @@ void KalmanZmpEstimator::addBaseRocking(const ImuSample& imu, MassMotion* mm) {
   const Eigen::Vector3d w(w_now[0], w_now[1], 0.0);
   const Eigen::Vector3d pivot(last_point_.x(), last_point_.y(), 0.0);
   for (PointMotion& b : mm->bodies) {
-    const Eigen::Vector3d r = b.p - pivot;
-    b.a += alpha.cross(r) + w.cross(w.cross(r)) + 2.0 * w.cross(b.v);
+    const Eigen::Vector3d r = b.com - pivot;
+    b.com_acc += alpha.cross(r) + w.cross(w.cross(r)) + 2.0 * w.cross(b.com_vel);
   }
 }
 

@@ -108,7 +108,7 @@ Estimate LoadSensingEstimator::update(const SensorSample& sample) {
   if (!(sums.fz > 0)) return invalid(sample.time);  // the load would lift the machine
   wrench_ = w;
   Eigen::Vector3d f_r = ext.force;
-  for (int i = 0; i < kNumBodies; ++i) f_r += mk_.masses()[i] * (g - mm.bodies[i].a);
+  for (int i = 0; i < kNumBodies; ++i) f_r += mk_.masses()[i] * (g - mm.bodies[i].com_acc);
   return finish(sample.time, Eigen::Vector2d(sums.mx / sums.fz, sums.my / sums.fz), f_r,
                 mk_.centreOfMass().z());
 }

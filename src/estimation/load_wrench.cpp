@@ -73,7 +73,7 @@ Eigen::Vector3d AttachmentLoad::modelGeneralizedForces(const MassKinematics& mk,
     mk.accelerationPart(unit, false, &col);
     for (int i = 0; i < kNumLinks; ++i) {
       const int b = BodySlot(static_cast<Link>(i));
-      q[k] += masses[b] * col.bodies[b].a.dot(mm.bodies[b].a - g_U);
+      q[k] += masses[b] * col.bodies[b].com_acc.dot(mm.bodies[b].com_acc - g_U);
       if (rotational_inertia) q[k] += iyy_[i] * alpha[i] * dtheta[i][k];
     }
   }

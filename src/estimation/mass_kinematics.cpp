@@ -99,9 +99,9 @@ void MassKinematics::motion(const MechanismState& s, double swing_rate, double s
     return Eigen::Vector3d(-k * v.y(), k * v.x(), 0.0);
   };
   BodyMotions& b = out->bodies;
-  b[0].p = p_u_[0];
-  b[0].v.setZero();
-  b[0].a.setZero();
+  b[0].com = p_u_[0];
+  b[0].com_vel.setZero();
+  b[0].com_acc.setZero();
   for (int i = 1; i < kNumBodies; ++i) {
     Eigen::Vector3d v_s = Eigen::Vector3d::Zero(), a_s = Eigen::Vector3d::Zero();
     if (i >= 2) {
@@ -112,9 +112,9 @@ void MassKinematics::motion(const MechanismState& s, double swing_rate, double s
     }
     const Eigen::Vector3d& rp = rp_u_[i];
     const Eigen::Vector3d wrp = z_cross(swing_rate, rp);
-    b[i].p = p_u_[i];
-    b[i].v = v_s + wrp;
-    b[i].a = a_s + 2.0 * z_cross(swing_rate, v_s) + z_cross(swing_accel, rp) +
+    b[i].com = p_u_[i];
+    b[i].com_vel = v_s + wrp;
+    b[i].com_acc = a_s + 2.0 * z_cross(swing_rate, v_s) + z_cross(swing_accel, rp) +
              z_cross(swing_rate, wrp);
   }
   out->hdot_xy.setZero();
@@ -147,13 +147,13 @@ void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_i
   linkAccelerations(s, al, oa);
   BodyMotions& b = out->bodies;
   for (int i = 0; i < kNumBodies; ++i) {
-    b[i].p = p_u_[i];
-    b[i].v.setZero();
-    b[i].a.setZero();
+    b[i].com = p_u_[i];
+    b[i].com_vel.setZero();
+    b[i].com_acc.setZero();
   }
   for (int i = 0; i < kNumLinks; ++i) {
     const Eigen::Vector2d a = oa[i] + al[i] * J(r_com_[i]);
-    b[BodySlot(Link(i))].a = Eigen::Vector3d(c_psi_ * a.x(), s_psi_ * a.x(), a.y());
+    b[BodySlot(Link(i))].com_acc = Eigen::Vector3d(c_psi_ * a.x(), s_psi_ * a.x(), a.y());
   }
   out->hdot_xy.setZero();
   if (rotational_inertia) {

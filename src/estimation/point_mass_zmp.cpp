@@ -28,12 +28,12 @@ ZmpResult PointMassZmp(const std::array<double, kNumBodies>& masses, const MassM
   Eigen::Vector3d f = Eigen::Vector3d::Zero(), mp = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) {
     const PointMotion& b = motion.bodies[i];
-    const Eigen::Vector3d fi = masses[i] * (b.a - g_U);
+    const Eigen::Vector3d fi = masses[i] * (b.com_acc - g_U);
     fz += fi.z();
-    mx += b.p.x() * fi.z() - b.p.z() * fi.x();
-    my += b.p.y() * fi.z() - b.p.z() * fi.y();
+    mx += b.com.x() * fi.z() - b.com.z() * fi.x();
+    my += b.com.y() * fi.z() - b.com.z() * fi.y();
     f -= fi;
-    mp += masses[i] * b.p;
+    mp += masses[i] * b.com;
     mass += masses[i];
   }
   r.force = f;
@@ -48,10 +48,10 @@ ZmpSums ZmpMomentSums(const std::array<double, kNumBodies>& masses, const MassMo
   ZmpSums r;
   for (int i = 0; i < kNumBodies; ++i) {
     const PointMotion& b = motion.bodies[i];
-    const Eigen::Vector3d fi = masses[i] * (b.a - g_U);
+    const Eigen::Vector3d fi = masses[i] * (b.com_acc - g_U);
     r.fz += fi.z();
-    r.mx += b.p.x() * fi.z() - b.p.z() * fi.x();
-    r.my += b.p.y() * fi.z() - b.p.z() * fi.y();
+    r.mx += b.com.x() * fi.z() - b.com.z() * fi.x();
+    r.my += b.com.y() * fi.z() - b.com.z() * fi.y();
   }
   r.mx -= motion.hdot_xy.y();
   r.my += motion.hdot_xy.x();

@@ -214,26 +214,28 @@ Eigen::Vector2d ExcavatorKinematics::comJacobianDotTimesRate(Link link,
 BodyMotions ExcavatorKinematics::bodyMotions(const MechanismState& s,
                                              const SwingState& swing) const {
   BodyMotions out;
-  out[0].p = model_.undercarriage.inertial.com;  // fixed in U
+  out[0].com = model_.undercarriage.inertial.com;  // fixed in U
   // Bodies of S: position, velocity and acceleration in S, then rotated into U.
-  std::array<PointMotion, kNumBodies - 1> in_s;
-  in_s[0].p = model_.upper_structure.com;
+  std::array<PointMotion, kNumBodies - 1> motion_S;
+  motion_S[0].com = model_.upper_structure.com;
   const auto links = linkMotions(s);
   for (int i = 0; i < kNumLinks; ++i) {
-    in_s[1 + i].p = Lift(links[i].com, com_y_[i]);
-    in_s[1 + i].v = Lift(links[i].com_vel, 0.0);
-    in_s[1 + i].a = Lift(links[i].com_acc, 0.0);
+    motion_S[1 + i].com = Lift(links[i].com, com_y_[i]);
+    motion_S[1 + i].com_vel = Lift(links[i].com_vel, 0.0);
+    motion_S[1 + i].com_acc = Lift(links[i].com_acc, 0.0);
   }
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(swing.angle, Eigen::Vector3d::UnitZ()).matrix();
-  const Eigen::Vector3d origin(model_.swing.axis_x, 0.0, model_.swing.bearing_height);
-  const Eigen::Vector3d w = swing.rate * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d al = swing.accel * Eigen::Vector3d::UnitZ();
+  const Eigen::Matrix3d R_US = Eigen::AngleAxisd(swing.angle, Eigen::Vector3d::UnitZ()).matrix();
+  const Eigen::Vector3d p_UoSo_U(model_.swing.axis_x, 0.0, model_.swing.bearing_height);
+  const Eigen::Vector3d w_US_U = swing.rate * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d alpha_US_U = swing.accel * Eigen::Vector3d::UnitZ();
   for (int i = 0; i < kNumBodies - 1; ++i) {
-    const Eigen::Vector3d p = r * in_s[i].p, v = r * in_s[i].v, a = r * in_s[i].a;
+    // p, v, a: the mass centre's position from So, velocity and acceleration relative to S, in U.
+    const Eigen::Vector3d p = R_US * motion_S[i].com, v = R_US * motion_S[i].com_vel,
+                          a = R_US * motion_S[i].com_acc;
     PointMotion& m = out[1 + i];
-    m.p = origin + p;
-    m.v = v + w.cross(p);
-    m.a = a + 2.0 * w.cross(v) + al.cross(p) + w.cross(w.cross(p));
+    m.com = p_UoSo_U + p;
+    m.com_vel = v + w_US_U.cross(p);
+    m.com_acc = a + 2.0 * w_US_U.cross(v) + alpha_US_U.cross(p) + w_US_U.cross(w_US_U.cross(p));
   }
   return out;
 }
@@ -244,7 +246,7 @@ Eigen::Vector3d ExcavatorKinematics::centreOfMass(const MechanismState& s,
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double m = 0;
   for (int i = 0; i < kNumBodies; ++i) {
-    sum += masses_[i] * b[i].p;
+    sum += masses_[i] * b[i].com;
     m += masses_[i];
   }
   return sum / m;

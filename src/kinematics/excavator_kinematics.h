@@ -57,11 +57,12 @@ struct SwingState {
   double angle = 0, rate = 0, accel = 0;  // [rad, rad/s, rad/s^2]
 };
 
-// A body mass centre in U with velocity and acceleration relative to U.
+// A body's mass centre Xcm with its velocity and acceleration, in the frame F its container
+// names (BodyMotions: F = U): p_FoXcm_F, v_FXcm_F, a_FXcm_F [m, m/s, m/s^2].
 struct PointMotion {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_vel = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_acc = Eigen::Vector3d::Zero();
 };
 
 // Index of every body of the machine in BodyMotions.

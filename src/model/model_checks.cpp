@@ -199,7 +199,7 @@ void CheckMassMomentsFinite(const ExcavatorModel& m, const ExcavatorKinematics& 
                                         "bodies.link.com"};
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) {
-    const Eigen::Vector3d moment = kin.masses()[i] * bodies[i].p;
+    const Eigen::Vector3d moment = kin.masses()[i] * bodies[i].com;
     if (!moment.allFinite()) {
       Fail(m, keys[i], "mass times mass-centre position in U overflows (the mass centre, the "
                        "mass or the swing axis position is far too large)");

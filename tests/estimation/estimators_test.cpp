@@ -93,8 +93,8 @@ Eigen::Vector2d IndependentZmp(const ExcavatorKinematics& kin, const StrokeTraje
   double num_x = 0, num_y = 0, den = 0;
   for (int i = 0; i < kNumBodies; ++i) {
     const double m = kin.masses()[i];
-    const Eigen::Vector3d p = b[1][i].p;
-    const Eigen::Vector3d a = (b[2][i].p - 2.0 * p + b[0][i].p) / (h * h);
+    const Eigen::Vector3d p = b[1][i].com;
+    const Eigen::Vector3d a = (b[2][i].com - 2.0 * p + b[0][i].com) / (h * h);
     den += m * (a.z() + kStandardGravity);
     num_x += m * (a.z() + kStandardGravity) * p.x() - m * a.x() * p.z();
     num_y += m * (a.z() + kStandardGravity) * p.y() - m * a.y() * p.z();

@@ -34,9 +34,9 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
       MassMotion got;
       mk.motion(s.value, swing.rate, swing.accel, true, &got);
       for (int i = 0; i < kNumBodies; ++i) {
-        EXPECT_LT((got.bodies[i].p - ref[i].p).norm(), kRelTol * scale) << i;
-        EXPECT_LT((got.bodies[i].v - ref[i].v).norm(), kRelTol * (1 + ref[i].v.norm())) << i;
-        EXPECT_LT((got.bodies[i].a - ref[i].a).norm(), kRelTol * (1 + ref[i].a.norm())) << i;
+        EXPECT_LT((got.bodies[i].com - ref[i].com).norm(), kRelTol * scale) << i;
+        EXPECT_LT((got.bodies[i].com_vel - ref[i].com_vel).norm(), kRelTol * (1 + ref[i].com_vel.norm())) << i;
+        EXPECT_LT((got.bodies[i].com_acc - ref[i].com_acc).norm(), kRelTol * (1 + ref[i].com_acc.norm())) << i;
       }
       EXPECT_LT((got.hdot_xy - ref_rot.hdot_xy).norm(), kRelTol * (1 + ref_rot.hdot_xy.norm()));
       EXPECT_LT((mk.centreOfMass() - kin.centreOfMass(s.value, swing)).norm(), kRelTol * scale);
@@ -48,8 +48,8 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
       mk.motion(still, 0.0, 0.0, true, &full);
       mk.accelerationPart(s.value, true, &part);
       for (int i = 0; i < kNumBodies; ++i) {
-        EXPECT_LT((full.bodies[i].a - part.bodies[i].a).norm(),
-                  kRelTol * (1 + full.bodies[i].a.norm()));
+        EXPECT_LT((full.bodies[i].com_acc - part.bodies[i].com_acc).norm(),
+                  kRelTol * (1 + full.bodies[i].com_acc.norm()));
       }
       EXPECT_LT((full.hdot_xy - part.hdot_xy).norm(), kRelTol * (1 + full.hdot_xy.norm()));
       const ZmpSums ref_sums = ZmpMomentSums(mk.masses(), part, Eigen::Vector3d::Zero());

@@ -22,7 +22,7 @@ void SetInverseDynamicsPressures(const ExcavatorKinematics& kin, const Mechanism
   const double c = std::cos(swing.angle), sn = std::sin(swing.angle);
   Eigen::Vector3d q = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumLinks; ++i) {
-    const Eigen::Vector3d& a = b[BodySlot(links[i])].a;
+    const Eigen::Vector3d& a = b[BodySlot(links[i])].com_acc;
     // In S's side plane: x_S = (cos psi, sin psi, 0) in U; gravity (0, -g).
     const Eigen::Vector2d f = kin.masses()[BodySlot(links[i])] *
                               Eigen::Vector2d(c * a.x() + sn * a.y(), a.z() + kStandardGravity);

@@ -347,7 +347,7 @@ TEST_P(Kinematics, BodyMotionsWithSwingMatchCentralDifferencesOfPositions) {
   const Eigen::Vector2d tip = kin.bucketTip(s0);
   const double reach = std::hypot(tip.x() + model_.swing.axis_x, tip.y() + model_.swing.bearing_height);
   for (int b = 0; b < kNumBodies; ++b) {
-    const auto pos = [&](double t) { return kin.bodyMotions(state_at(t), swing_at(t))[b].p; };
+    const auto pos = [&](double t) { return kin.bodyMotions(state_at(t), swing_at(t))[b].com; };
     const Eigen::Vector3d v_fd = CentralFirst(pos, 0.0, kFirstDerivativeStep);
     const Eigen::Vector3d a_fd = CentralSecond(pos, 0.0, kSecondDerivativeStep);
     // Scales: the machine's reach times the rates, and times rates squared plus accelerations
@@ -355,12 +355,12 @@ TEST_P(Kinematics, BodyMotionsWithSwingMatchCentralDifferencesOfPositions) {
     const double v_scale = reach * (s0.qd.norm() + std::abs(sw0.rate));
     const double a_scale = reach * (s0.qdd.norm() + s0.qd.squaredNorm() + std::abs(sw0.accel) +
                                     sw0.rate * sw0.rate);
-    EXPECT_LE((m[b].v - v_fd).norm(), kFirstDerivativeTol * v_scale) << "body " << b;
-    EXPECT_LE((m[b].a - a_fd).norm(), kSecondDerivativeTol * a_scale) << "body " << b;
+    EXPECT_LE((m[b].com_vel - v_fd).norm(), kFirstDerivativeTol * v_scale) << "body " << b;
+    EXPECT_LE((m[b].com_acc - a_fd).norm(), kSecondDerivativeTol * a_scale) << "body " << b;
   }
   // The undercarriage does not move in U; the upper structure only swings.
-  EXPECT_EQ(m[0].v.norm(), 0.0);
-  EXPECT_EQ(m[0].a.norm(), 0.0);
+  EXPECT_EQ(m[0].com_vel.norm(), 0.0);
+  EXPECT_EQ(m[0].com_acc.norm(), 0.0);
 }
 
 TEST_P(Kinematics, CentreOfMassAtTheReferencePoseIsTheHandSum) {
