@@ -115,7 +115,7 @@ int RigidStudy(const std::string& drive, double duration) {
       std::vector<double> d;
       for (std::size_t i = 0; i < std::min(r.records.size(), ref.r.records.size()); ++i) {
         const TruthRecord& x = r.records[i];
-        const double e = (x.cop_U - ref.r.records[i].zmp_W).norm();
+        const double e = (x.cop_U - ref.r.records[i].zmp_G).norm();
         if (x.first_loaded_row == 0 && x.last_loaded_row == last_row) {
           if (e > zmp_all) t_worst = x.t;
           zmp_all = std::max(zmp_all, e);

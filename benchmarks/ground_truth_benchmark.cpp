@@ -70,7 +70,7 @@ double MaxCopDiff(const SimulationResult& a, const SimulationResult& b) {
   double diff = 0;
   const std::size_t n = std::min(a.records.size(), b.records.size());
   for (std::size_t k = 0; k < n; ++k) {
-    diff = std::max(diff, (a.records[k].cop_W - b.records[k].cop_W).norm());
+    diff = std::max(diff, (a.records[k].cop_G - b.records[k].cop_G).norm());
   }
   return n == 0 ? NAN : diff;
 }

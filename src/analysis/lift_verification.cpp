@@ -33,15 +33,15 @@ EdgeState AboutTippingLine(const TruthRecord& r, const ExcavatorSystem& sys, Lif
   const Eigen::Vector3d out_U = front ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const SupportRectangle support = SupportOf(sys.model());
   const double reach = front ? support.half_length : support.half_width;
-  const Eigen::Vector3d p_e = r.u_origin_W + r_wu * (reach * out_U);
+  const Eigen::Vector3d p_e = r.p_GUo + r_wu * (reach * out_U);
   const Eigen::Vector3d e = front ? r_wu.col(1) : Eigen::Vector3d(-r_wu.col(0));
   const SimTK::Vec3 g_s = sys.gravity();
   const Eigen::Vector3d g(g_s[0], g_s[1], g_s[2]);
   EdgeState s;
   for (int i = 0; i < kNumBodies; ++i) {
-    s.moment += e.dot((r.com_p[i] - p_e).cross(sys.kinematics().masses()[i] * g));
+    s.moment += e.dot((r.com_G[i] - p_e).cross(sys.kinematics().masses()[i] * g));
   }
-  s.moment += e.dot(r.external_moment_W - p_e.cross(r.external_force_W));
+  s.moment += e.dot(r.external_moment_G - p_e.cross(r.external_force_G));
   s.tilt = -std::asin((r_wu * out_U).z());
   s.sinkage = -p_e.z();
   return s;

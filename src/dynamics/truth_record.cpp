@@ -108,10 +108,10 @@ void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_
   double mass = 0;
   Eigen::Vector3d mc = Eigen::Vector3d::Zero();
   for (const BodyMass& b : bodies) mass += b.m, mc += b.m * b.c;
-  r->com_W = mc / mass;
+  r->machine_com_G = mc / mass;
   r->esm = INFINITY;
   for (const Edge& e : edges) {
-    const double h = EnergyStabilityHeight(e.a, e.b, e.out, up, r->com_W);
+    const double h = EnergyStabilityHeight(e.a, e.b, e.out, up, r->machine_com_G);
     if (h >= r->esm) continue;
     r->esm = h;
     r->esm_edge = e.id;
@@ -178,13 +178,13 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   r.rear_edge_loaded = r.first_loaded_row == 0;
   r.front_edge_loaded = r.last_loaded_row == sys.contact().rows() - 1;
   r.edge_load = EdgeLoadOf(sys.contact().readoutPoints(), ro.point_normal, sys.contact().rows());
-  r.contact_force_W = force;
-  r.cop_W = force.z() > 0 ? PlanePoint0(force, moment) : Eigen::Vector2d(NAN, NAN);
+  r.contact_force_G = force;
+  r.cop_G = force.z() > 0 ? PlanePoint0(force, moment) : Eigen::Vector2d(NAN, NAN);
 
   // Undercarriage pose; the CoP in U's (x, y).
   const SimTK::MobilizedBody& u = sys.body(BodyIndex::kUndercarriage);
   const SimTK::Transform& x_wu = u.getBodyTransform(s);
-  r.u_origin_W = ToEigen(x_wu.p());
+  r.p_GUo = ToEigen(x_wu.p());
   const Vec3 w_u = ~x_wu.R() * u.getBodyAngularVelocity(s);  // in U
   const Attitude att = AttitudeOf(x_wu.R(), w_u);
   r.roll = att.roll, r.pitch = att.pitch, r.yaw = att.yaw;
@@ -198,7 +198,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     r.upper_roll_rate = up.roll_rate, r.upper_pitch_rate = up.pitch_rate;
     r.upper_yaw_rate = up.angular_rate.z();
   }
-  const Vec3 cop_u = ~x_wu * Vec3(r.cop_W.x(), r.cop_W.y(), 0.0);
+  const Vec3 cop_u = ~x_wu * Vec3(r.cop_G.x(), r.cop_G.y(), 0.0);
   r.cop_U = Eigen::Vector2d(cop_u[0], cop_u[1]);
 
   // Full dynamics: the wrench the ground must supply is the rate of change of momentum minus
@@ -224,9 +224,9 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     dyn_m += ToEigen(c % lin + h_dot);
     mg += ToEigen(mp.getMass() * g);
     ma += ToEigen(mp.getMass() * a);
-    r.com_p[i] = ToEigen(c);
-    r.com_v[i] = ToEigen(v);
-    r.com_a[i] = ToEigen(a);
+    r.com_G[i] = ToEigen(c);
+    r.com_vel_G[i] = ToEigen(v);
+    r.com_acc_G[i] = ToEigen(a);
     const SimTK::Mat33 i_w33 = i_w.toMat33();
     Eigen::Matrix3d i_e;
     for (int row = 0; row < 3; ++row) {
@@ -237,27 +237,27 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   // External loads (dynamics/point_load.h) push on the bodies besides gravity and the ground:
   // the ground supplies the dynamics' wrench less theirs.
   for (const AppliedLoad& l : CalcPointLoads(sys, s)) {
-    r.external_force_W += l.force_W;
-    r.external_moment_W += l.point_W.cross(l.force_W);
+    r.external_force_G += l.force_W;
+    r.external_moment_G += l.point_W.cross(l.force_W);
   }
   {
     const TipLoads tl = CalcTipLoads(sys, s);
     for (const AppliedLoad& l : tl.payload) {
-      r.external_force_W += l.force_W;
-      r.external_moment_W += l.point_W.cross(l.force_W);
+      r.external_force_G += l.force_W;
+      r.external_moment_G += l.point_W.cross(l.force_W);
     }
-    r.bucket_ground_force_W = tl.groundAtTip();
-    r.bucket_tip_W = tl.tip_W;
+    r.bucket_ground_force_G = tl.groundAtTip();
+    r.bucket_tip_G = tl.tip_W;
     r.bucket_ground_normal = tl.contact_normal;
     r.scheduled_payload = tl.payload_mass;
-    r.external_force_W += r.bucket_ground_force_W;
-    r.external_moment_W += r.bucket_tip_W.cross(r.bucket_ground_force_W);
+    r.external_force_G += r.bucket_ground_force_G;
+    r.external_moment_G += r.bucket_tip_G.cross(r.bucket_ground_force_G);
   }
-  dyn_f -= r.external_force_W;
-  dyn_m -= r.external_moment_W;
+  dyn_f -= r.external_force_G;
+  dyn_m -= r.external_moment_G;
   FillStabilityMargins(sys, x_wu, ToEigen(u.getBodyAngularVelocity(s)), masses, &r);
-  r.zmp_W = PlanePoint0(dyn_f, dyn_m);
-  r.newton_residual = (force + mg + r.external_force_W - ma).norm();
+  r.zmp_G = PlanePoint0(dyn_f, dyn_m);
+  r.newton_residual = (force + mg + r.external_force_G - ma).norm();
 
   r.joints = sys.readJoints(s);
   r.cylinders = sys.readCylinders(s);
@@ -307,18 +307,18 @@ void AppendTruthCsvRow(const TruthRecord& r, std::string* out) {
     AppendInt(v, out);
   };
   AppendG17(r.t, out);
-  num(r.cop_W.x()), num(r.cop_W.y()), num(r.cop_U.x()), num(r.cop_U.y());
-  num(r.zmp_W.x()), num(r.zmp_W.y());
-  num(r.contact_force_W.x()), num(r.contact_force_W.y()), num(r.contact_force_W.z());
+  num(r.cop_G.x()), num(r.cop_G.y()), num(r.cop_U.x()), num(r.cop_U.y());
+  num(r.zmp_G.x()), num(r.zmp_G.y());
+  num(r.contact_force_G.x()), num(r.contact_force_G.y()), num(r.contact_force_G.z());
   num(r.normal_right), num(r.normal_left);
   integer(r.points_in_contact), integer(r.first_loaded_row), integer(r.last_loaded_row);
   integer(r.rear_edge_loaded), integer(r.front_edge_loaded);
-  num(r.u_origin_W.x()), num(r.u_origin_W.y()), num(r.u_origin_W.z());
+  num(r.p_GUo.x()), num(r.p_GUo.y()), num(r.p_GUo.z());
   num(r.roll), num(r.pitch), num(r.yaw), num(r.roll_rate), num(r.pitch_rate), num(r.yaw_rate);
   num(r.upper_roll), num(r.upper_pitch), num(r.upper_roll_rate), num(r.upper_pitch_rate);
   num(r.upper_yaw_rate);
   for (int i = 0; i < kNumBodies; ++i) {
-    for (const Eigen::Vector3d* v : {&r.com_p[i], &r.com_v[i], &r.com_a[i]}) {
+    for (const Eigen::Vector3d* v : {&r.com_G[i], &r.com_vel_G[i], &r.com_acc_G[i]}) {
       num(v->x()), num(v->y()), num(v->z());
     }
   }
@@ -329,10 +329,10 @@ void AppendTruthCsvRow(const TruthRecord& r, std::string* out) {
   }
   num(r.kinetic_energy), num(r.potential_energy), num(r.constraint_error), num(r.newton_residual);
   integer(static_cast<int>(r.edge_load));
-  num(r.com_W.x()), num(r.com_W.y()), num(r.com_W.z()), num(r.esm), num(r.esm_dynamic);
+  num(r.machine_com_G.x()), num(r.machine_com_G.y()), num(r.machine_com_G.z()), num(r.esm), num(r.esm_dynamic);
   integer(static_cast<int>(r.esm_edge));
-  for (const Eigen::Vector3d* v : {&r.external_force_W, &r.external_moment_W,
-                                   &r.bucket_ground_force_W, &r.bucket_tip_W}) {
+  for (const Eigen::Vector3d* v : {&r.external_force_G, &r.external_moment_G,
+                                   &r.bucket_ground_force_G, &r.bucket_tip_G}) {
     num(v->x()), num(v->y()), num(v->z());
   }
   num(r.bucket_ground_normal), num(r.scheduled_payload);

@@ -109,7 +109,7 @@ EstimatorMetrics EvaluateEstimator(const std::string& label, const std::vector<T
       ++m.invalid;
       continue;
     }
-    const bool standing = r.contact_force_W.z() > 0 && std::isfinite(r.cop_U.x());
+    const bool standing = r.contact_force_G.z() > 0 && std::isfinite(r.cop_U.x());
     if (!standing) continue;
     if (r.edge_load != SupportEdge::kNone) {
       // The true CoP is on an edge: does the estimate say the machine pivots on it?

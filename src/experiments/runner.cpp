@@ -173,7 +173,7 @@ bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_
       csv += "\n";
       for (std::size_t k = 0; k < samples.size(); ++k) {
         const TruthRecord& r = truth->records[k * stride];
-        const bool standing = r.contact_force_W.z() > 0;
+        const bool standing = r.contact_force_G.z() > 0;
         csv += fmt::format("{:.6f},{:.9g},{:.9g},{:.9g}", r.t, standing ? r.cop_U.x() : NAN,
                            standing ? r.cop_U.y() : NAN,
                            standing ? NormalizedMargin(rect, r.cop_U) : NAN);

@@ -1,8 +1,8 @@
 // One record of the ground truth at an output time, as plain data: no Simbody, so sensors/, the
 // metrics and programs outside the project read it; dynamics/truth_record.h measures it from a
 // Simbody state (docs/ground-truth.md is the data dictionary of its CSV form). Frames (docs/notation.md): G is the ground plane's frame (z normal
-// to the plane; Simbody's Ground); the fields suffixed _W and the per-body positions are
-// expressed in G (on level ground G = W). W is the gravity-aligned world frame: the IMU
+// to the plane; Simbody's Ground); the fields suffixed _G are expressed in G, positions from
+// G's origin Go (on level ground G = W). W is the gravity-aligned world frame: the IMU
 // quantities (`imu`, `upper_*`) are relative to W, so a slope is visible to them. U the
 // undercarriage. "CoP" is the centre of pressure of all contact forces, normal and friction, on
 // the plane z_G = 0; "ZMP" the same point computed from the motion of every body.
@@ -48,10 +48,10 @@ struct ImuTruth {
 
 struct TruthRecord {
   double t = 0;
-  Eigen::Vector2d cop_W = Eigen::Vector2d::Zero();   // contact CoP on the plane [m]
+  Eigen::Vector2d cop_G = Eigen::Vector2d::Zero();   // contact CoP on the plane [m]
   Eigen::Vector2d cop_U = Eigen::Vector2d::Zero();   // the CoP in U's (x, y) [m]
-  Eigen::Vector2d zmp_W = Eigen::Vector2d::Zero();   // ZMP from the full dynamics [m]
-  Eigen::Vector3d contact_force_W = Eigen::Vector3d::Zero();  // total contact force [N]
+  Eigen::Vector2d zmp_G = Eigen::Vector2d::Zero();   // ZMP from the full dynamics [m]
+  Eigen::Vector3d contact_force_G = Eigen::Vector3d::Zero();  // total contact force [N]
   double normal_right = 0, normal_left = 0;         // normal load per track [N]
   int points_in_contact = 0;
   int first_loaded_row = -1, last_loaded_row = -1;  // rows 0 (rear) .. n-1 (front); -1: none
@@ -59,7 +59,7 @@ struct TruthRecord {
   // The whole normal load on one end row (front, rear) or on one track's outer line of points
   // (left, right): the CoP is on that edge of the support rectangle. kNone otherwise.
   SupportEdge edge_load = SupportEdge::kNone;
-  Eigen::Vector3d u_origin_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d p_GUo = Eigen::Vector3d::Zero();  // U's origin from Go, in G [m]
   // U's attitude relative to the ground plane G as R_GU = Rz(yaw) Ry(pitch) Rx(roll) (the IMU
   // convention of estimation/sensor_sample.h) [rad]; positive pitch lowers the front. This is
   // the machine's tilt on its ground (tip-over detection); an IMU on U reads imu[kUndercarriage],
@@ -70,18 +70,19 @@ struct TruthRecord {
   // in the same convention, its rates, and S's angular velocity about its own z (gyro yaw rate).
   double upper_roll = 0, upper_pitch = 0, upper_roll_rate = 0, upper_pitch_rate = 0;
   double upper_yaw_rate = 0;
-  std::array<Eigen::Vector3d, kNumBodies> com_p, com_v, com_a;  // per body, in G
+  // Per body X (BodyIndex order): p_GoXcm_G, v_GXcm_G, a_GXcm_G [m, m/s, m/s^2].
+  std::array<Eigen::Vector3d, kNumBodies> com_G, com_vel_G, com_acc_G;
   std::array<ImuTruth, kNumImuSites> imu;  // by ImuSite (not in the CSV)
   JointState joints;
   std::array<CylinderReading, 3> cylinders;
   double kinetic_energy = 0, potential_energy = 0;  // gravity + ground elastic [J]
   double constraint_error = 0;                      // max |loop-closure error| [m]
   // External loads (point loads and every load of `loads:`, the bucket-ground force included):
-  // total force and its moment about W's origin [N, N m].
-  Eigen::Vector3d external_force_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d external_moment_W = Eigen::Vector3d::Zero();
+  // total force and its moment about Go (= W's origin), in G [N, N m].
+  Eigen::Vector3d external_force_G = Eigen::Vector3d::Zero();
+  Eigen::Vector3d external_moment_G = Eigen::Vector3d::Zero();
   double newton_residual = 0;  // |sum f_contact + M g + f_external - sum m a_com| [N]
-  Eigen::Vector3d com_W = Eigen::Vector3d::Zero();  // mass centre of the whole machine [m]
+  Eigen::Vector3d machine_com_G = Eigen::Vector3d::Zero();  // p_GoMcm_G, the whole machine [m]
   // Energy stability margin (tip_events.h) about the edge of the support rectangle where it is
   // least, as a height [m]; negative past the point of no return. esm_dynamic: the same less
   // the kinetic energy of rotation about that edge, while rotating outward, over M |g|: the
@@ -91,10 +92,10 @@ struct TruthRecord {
   SupportEdge esm_edge = SupportEdge::kNone;
   // The scenario's `loads:` (dynamics/tip_load_force.h). What the ground applies to the bucket
   // at its tip (prescribed series + digging law + bucket-ground contact), in G [N], and the
-  // tip's position [m]: part of external_force_W, not of the CoP (the tracks' only). The
+  // tip's position [m]: part of external_force_G, not of the CoP (the tracks' only). The
   // contact's normal part [N] and the payload the schedule carries now [kg].
-  Eigen::Vector3d bucket_ground_force_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d bucket_tip_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bucket_ground_force_G = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bucket_tip_G = Eigen::Vector3d::Zero();
   double bucket_ground_normal = 0;
   double scheduled_payload = 0;
 };

@@ -32,7 +32,7 @@ double MaxCopDifference(const std::vector<TruthRecord>& a, const std::vector<Tru
   const std::size_t n = std::min(a.size(), b.size());
   if (n == 0) return std::numeric_limits<double>::infinity();
   double d = 0;
-  for (std::size_t i = 0; i < n; ++i) d = std::max(d, (a[i].cop_W - b[i].cop_W).norm());
+  for (std::size_t i = 0; i < n; ++i) d = std::max(d, (a[i].cop_G - b[i].cop_G).norm());
   return d;
 }
 

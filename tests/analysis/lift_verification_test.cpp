@@ -51,7 +51,7 @@ TEST(PointLoad, CentreOfPressureMovesByTheLoadsMoment) {
   for (const TruthRecord& r : res.records) {
     // Newton with the load: 1e-9 of the weight, as the ground-truth tests ask without it.
     EXPECT_LT(r.newton_residual, 1e-9 * weight) << "t = " << r.t;
-    EXPECT_NEAR(r.external_force_W.z(), -kLoad, 1e-12);
+    EXPECT_NEAR(r.external_force_G.z(), -kLoad, 1e-12);
   }
   // At rest: the CoP is the weighted mean of the mass centres and the load point (statics in
   // the test: x = (sum m g x_i + F x_load) / (sum m g + F)).
@@ -60,16 +60,16 @@ TEST(PointLoad, CentreOfPressureMovesByTheLoadsMoment) {
   const Eigen::Vector2d c4 = calc.kinematics().pointOnLink(Link::kArm, m.pins.bucket_pivot,
                                                            posture.joints);
   double sum = 0;
-  for (int i = 0; i < kNumBodies; ++i) sum += sys.kinematics().masses()[i] * sc.gravity * r.com_p[i].x();
-  const double x_load = r.u_origin_W.x() + o_S.x() + c4.x();  // level to ~1e-5 rad here
+  for (int i = 0; i < kNumBodies; ++i) sum += sys.kinematics().masses()[i] * sc.gravity * r.com_G[i].x();
+  const double x_load = r.p_GUo.x() + o_S.x() + c4.x();  // level to ~1e-5 rad here
   const double expected = (sum + kLoad * x_load) / (weight + kLoad);
   // 0.05 mm: the machine still rocks at 1e-6 of its weight after settling, and the load point's
   // x ignores a tilt of order 1e-5 rad over 0.5 m.
-  EXPECT_NEAR(r.cop_W.x(), expected, 5e-5);
+  EXPECT_NEAR(r.cop_G.x(), expected, 5e-5);
   // Without the load the CoP would be 20 N * lever / weight further back: the test can fail.
   EXPECT_GT(std::abs(expected - sum / weight), 50 * 5e-5);
   // The full-dynamics ZMP counts the load too.
-  EXPECT_NEAR(r.zmp_W.x(), r.cop_W.x(), 1e-9);
+  EXPECT_NEAR(r.zmp_G.x(), r.cop_G.x(), 1e-9);
 }
 
 TEST(LiftVerification, SimulatedTippingLoadMatchesTheStaticOneOnStiffGround) {

@@ -108,11 +108,11 @@ TEST(ContactBehaviour, RigidGroundCopIsTheRigidBaseZmpOnAPaperCase) {
   int fully_loaded = 0;
   for (std::size_t i = 0; i < r.records.size(); ++i) {
     const TruthRecord& x = r.records[i];
-    EXPECT_NEAR(ref.records[i].u_origin_W.x(), ref.records[0].u_origin_W.x(), 1e-12);  // locked
+    EXPECT_NEAR(ref.records[i].p_GUo.x(), ref.records[0].p_GUo.x(), 1e-12);  // locked
     max_pitch = std::max(max_pitch, std::abs(x.pitch));
     if (x.first_loaded_row != 0 || x.last_loaded_row != last_row) continue;
     ++fully_loaded;
-    worst = std::max(worst, (x.cop_U - ref.records[i].zmp_W).norm());
+    worst = std::max(worst, (x.cop_U - ref.records[i].zmp_G).norm());
   }
   EXPECT_GT(fully_loaded, 500) << "the comparison needs the fully loaded phases";
   EXPECT_LT(worst, kRigidBaseTol);
@@ -137,7 +137,7 @@ double CreepSpeed(const SimulationResult& r) {
     if (x.t >= 1.0 && first == nullptr) first = &x;
   }
   const TruthRecord& last = r.records.back();
-  return (last.u_origin_W - first->u_origin_W).norm() / (last.t - first->t);
+  return (last.p_GUo - first->p_GUo).norm() / (last.t - first->t);
 }
 
 // The machine holding still on a 10 deg slope (facing uphill; facing downhill the scale

@@ -34,12 +34,12 @@ void CheckStatic(const std::string& model_name, const std::string& strokes, doub
   // rigid ground's 1 um static sinkage (measured 1.07e-6 on the scale model; it was below 1e-6
   // at 10 um); the residual rocking after 2 s of a damped settle is far below that.
   constexpr double kWeightRel = 3e-6;
-  EXPECT_NEAR(r.contact_force_W.z() / weight, 1.0, kWeightRel) << model_name << " " << strokes;
+  EXPECT_NEAR(r.contact_force_G.z() / weight, 1.0, kWeightRel) << model_name << " " << strokes;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  for (int i = 0; i < kNumBodies; ++i) com += sys.kinematics().masses()[i] * r.com_p[i];
+  for (int i = 0; i < kNumBodies; ++i) com += sys.kinematics().masses()[i] * r.com_G[i];
   com /= TotalMass(sys);
-  EXPECT_NEAR(r.cop_W.x(), com.x(), cop_tol) << model_name << " " << strokes;
-  EXPECT_NEAR(r.cop_W.y(), com.y(), cop_tol) << model_name << " " << strokes;
+  EXPECT_NEAR(r.cop_G.x(), com.x(), cop_tol) << model_name << " " << strokes;
+  EXPECT_NEAR(r.cop_G.y(), com.y(), cop_tol) << model_name << " " << strokes;
 }
 
 TEST(GroundTruth, StaticEquilibriumPaperModelSeveralPostures) {
@@ -76,9 +76,9 @@ TEST(GroundTruth, PaperMotionNewtonZmpLoopClosureAndKinematics) {
     // Newton: rounding of sums of O(weight) terms; 1e-10 of the weight.
     EXPECT_LT(r.newton_residual, 1e-10 * weight) << "t = " << r.t;
     // Same wrench, two formulations: differences are rounding divided by F_z.
-    if (r.contact_force_W.z() > 0.05 * weight) {
-      EXPECT_NEAR(r.zmp_W.x(), r.cop_W.x(), 1e-9) << "t = " << r.t;
-      EXPECT_NEAR(r.zmp_W.y(), r.cop_W.y(), 1e-9) << "t = " << r.t;
+    if (r.contact_force_G.z() > 0.05 * weight) {
+      EXPECT_NEAR(r.zmp_G.x(), r.cop_G.x(), 1e-9) << "t = " << r.t;
+      EXPECT_NEAR(r.zmp_G.y(), r.cop_G.y(), 1e-9) << "t = " << r.t;
     }
     EXPECT_LT(r.constraint_error, 1e-8) << "t = " << r.t;
     CylinderState cyl;

@@ -79,7 +79,7 @@ double StaticCopX(const LoadRun& run, const TruthRecord& r,
   for (int i = 0; i < kNumBodies; ++i) {
     const Eigen::Vector3d w(0, 0, -run.masses[i] * g);
     fz += w.z();
-    my += r.com_p[i].cross(w).y();
+    my += r.com_G[i].cross(w).y();
   }
   for (const auto& [f, p] : loads) {
     fz += f.z();
@@ -93,7 +93,7 @@ double StaticCopX(const LoadRun& run, const TruthRecord& r,
 void ExpectNewtonOnEveryRecord(const LoadRun& run) {
   for (const TruthRecord& r : run.records) {
     ASSERT_LT(r.newton_residual, 1e-9 * run.weight) << "t = " << r.t;
-    ASSERT_NEAR(r.zmp_W.x(), r.cop_W.x(), 1e-9) << "t = " << r.t;
+    ASSERT_NEAR(r.zmp_G.x(), r.cop_G.x(), 1e-9) << "t = " << r.t;
   }
 }
 
@@ -119,16 +119,16 @@ TEST_F(LoadsTruth, PrescribedTipForceShiftsTheCopByItsMoment) {
   ASSERT_FALSE(run.records.empty());
   ExpectNewtonOnEveryRecord(run);
   const TruthRecord& r = run.records.back();
-  EXPECT_NEAR((r.bucket_ground_force_W - f).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((r.external_force_W - f).norm(), 0.0, 1e-12);
-  const double with = StaticCopX(run, r, {{f, r.bucket_tip_W}});
+  EXPECT_NEAR((r.bucket_ground_force_G - f).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((r.external_force_G - f).norm(), 0.0, 1e-12);
+  const double with = StaticCopX(run, r, {{f, r.bucket_tip_G}});
   const double without = StaticCopX(run, r, {});
   // 0.05 mm: the machine still rocks at 1e-6 of its weight after settling (as the point-load
   // test); the shift itself is tens of millimetres, so the test can fail.
-  EXPECT_NEAR(r.cop_W.x(), with, 5e-5);
+  EXPECT_NEAR(r.cop_G.x(), with, 5e-5);
   EXPECT_GT(std::abs(with - without), 100 * 5e-5);
   // The CoP is the tracks' alone: their normal force is the weight plus the pushing force.
-  EXPECT_NEAR(r.contact_force_W.z(), run.weight - f.z(), 1e-6 * run.weight);
+  EXPECT_NEAR(r.contact_force_G.z(), run.weight - f.z(), 1e-6 * run.weight);
 }
 
 TEST_F(LoadsTruth, PayloadPickUpAndDropMoveTheStaticCopByItsMoment) {
@@ -149,11 +149,11 @@ TEST_F(LoadsTruth, PayloadPickUpAndDropMoveTheStaticCopByItsMoment) {
   EXPECT_EQ(dropped.scheduled_payload, 0.0);
   const Eigen::Vector3d w(0, 0, -mass * 9.80665);
   // 0.05 mm as above; the payload's moment moves the CoP by about 10 mm.
-  EXPECT_NEAR(before.cop_W.x(), StaticCopX(run, before, {}), 5e-5);
-  EXPECT_NEAR(carried.cop_W.x(), StaticCopX(run, carried, {{w, carried.bucket_tip_W}}), 5e-5);
-  EXPECT_NEAR(dropped.cop_W.x(), StaticCopX(run, dropped, {}), 5e-5);
-  EXPECT_GT(carried.cop_W.x() - before.cop_W.x(), 100 * 5e-5);
-  EXPECT_NEAR(carried.contact_force_W.z(), run.weight + mass * 9.80665, 1e-6 * run.weight);
+  EXPECT_NEAR(before.cop_G.x(), StaticCopX(run, before, {}), 5e-5);
+  EXPECT_NEAR(carried.cop_G.x(), StaticCopX(run, carried, {{w, carried.bucket_tip_G}}), 5e-5);
+  EXPECT_NEAR(dropped.cop_G.x(), StaticCopX(run, dropped, {}), 5e-5);
+  EXPECT_GT(carried.cop_G.x() - before.cop_G.x(), 100 * 5e-5);
+  EXPECT_NEAR(carried.contact_force_G.z(), run.weight + mass * 9.80665, 1e-6 * run.weight);
 }
 
 // Pushing the bucket onto the ground: the bucket-ground force N at the tip unloads the tracks
@@ -178,12 +178,12 @@ TEST_F(LoadsTruth, BucketOnTheGroundLiftsTheMachineAsTheMomentBalanceSays) {
       ASSERT_GT(n, 0) << "the tip must touch the ground";
       const double front = swing == 0 ? 1.0 : -1.0;  // +1: bucket over the front
       // Statics of the settled machine with the recorded tip force (friction included).
-      EXPECT_NEAR(r.cop_W.x(), StaticCopX(run, r, {{r.bucket_ground_force_W, r.bucket_tip_W}}), 5e-5)
+      EXPECT_NEAR(r.cop_G.x(), StaticCopX(run, r, {{r.bucket_ground_force_G, r.bucket_tip_G}}), 5e-5)
           << "swing " << swing << ", depth " << depth;
       // Moment balance in U's x (level to ~1e-3 rad: the x of the points are what matter).
       double wx = 0;
-      for (int i = 0; i < kNumBodies; ++i) wx += run.masses[i] * 9.80665 * (r.com_p[i].x() - r.u_origin_W.x());
-      const double x_c = wx / run.weight, x_tip = r.bucket_tip_W.x() - r.u_origin_W.x();
+      for (int i = 0; i < kNumBodies; ++i) wx += run.masses[i] * 9.80665 * (r.com_G[i].x() - r.p_GUo.x());
+      const double x_c = wx / run.weight, x_tip = r.bucket_tip_G.x() - r.p_GUo.x();
       const double x_thr = -front * half / 3.0;  // the CoP at the third on the far side
       const double n_star = run.weight * (x_c - x_thr) / (x_tip - x_thr);
       ASSERT_GT(n_star, 0);

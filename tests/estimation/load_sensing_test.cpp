@@ -126,14 +126,14 @@ TEST(LoadSensing, AStaticPayloadHeldByItsPressuresGivesTheLoadedCog) {
     sample.pressure_cap[k] = f > 0 ? f / c.area_cap() : 0.0;
     sample.pressure_rod[k] = f < 0 ? -f / c.area_rod() : 0.0;
   }
-  const Eigen::Vector3d com_p = kin_p.centreOfMass(s, SwingState{});
+  const Eigen::Vector3d com_G = kin_p.centreOfMass(s, SwingState{});
   const Eigen::Vector3d com = kin.centreOfMass(s, SwingState{});
   // The payload moment by hand: x_true - x_G = m_p (x_p - x_G) / (M + m_p), x_p the payload's x
   // in U at this pose.
   const Eigen::Vector2d pp = kin.pointOnLink(Link::kBucket, PlanePoint(p_ref.x(), p_ref.z()), s);
   const double x_p = m.swing.axis_x + pp.x();
   const double moment_shift = mp * (x_p - com.x()) / (m.totalMass() + mp);
-  EXPECT_NEAR(com_p.x() - com.x(), moment_shift, 1e-12);
+  EXPECT_NEAR(com_G.x() - com.x(), moment_shift, 1e-12);
   ASSERT_GT(moment_shift, 0.01);  // the case is worth testing: 1 kg moves the CoP by > 10 mm
   for (const char* dyn : {"static", "motion"}) {
     for (const char* load : {"general", "vertical"}) {
@@ -151,8 +151,8 @@ TEST(LoadSensing, AStaticPayloadHeldByItsPressuresGivesTheLoadedCog) {
       ASSERT_TRUE(e.valid);
       // 1e-9 m: statics in two formulations (Jacobian columns by link frames here, by
       // unit accelerations in the estimator), round-off only.
-      EXPECT_NEAR(e.point.x(), com_p.x(), 1e-9) << dyn << " " << load;
-      EXPECT_NEAR(e.point.y(), com_p.y(), 1e-9) << dyn << " " << load;
+      EXPECT_NEAR(e.point.x(), com_G.x(), 1e-9) << dyn << " " << load;
+      EXPECT_NEAR(e.point.y(), com_G.y(), 1e-9) << dyn << " " << load;
       const auto* ls = dynamic_cast<const LoadSensingEstimator*>(est.get());
       ASSERT_NE(ls, nullptr);
       EXPECT_NEAR(ls->lastWrench().fz, -mp * kStandardGravity, 1e-8);
@@ -166,7 +166,7 @@ TEST(LoadSensing, AStaticPayloadHeldByItsPressuresGivesTheLoadedCog) {
       sample.time = 0.01 * i;
       e = est->update(sample);
     }
-    EXPECT_NEAR(com_p.x() - e.point.x(), moment_shift, 1e-9) << name;
+    EXPECT_NEAR(com_G.x() - e.point.x(), moment_shift, 1e-9) << name;
   }
 }
 

@@ -53,7 +53,7 @@ TEST(EstimatorsVsTruth, AtRestEveryEstimatorIsTheCogAndTheCogIsTheTruthsMassCent
     Eigen::Vector3d com = Eigen::Vector3d::Zero();
     double mass = 0;
     for (int i = 0; i < kNumBodies; ++i) {
-      com += sys.kinematics().masses()[i] * last.com_p[i];
+      com += sys.kinematics().masses()[i] * last.com_G[i];
       mass += sys.kinematics().masses()[i];
     }
     com /= mass;
@@ -62,7 +62,7 @@ TEST(EstimatorsVsTruth, AtRestEveryEstimatorIsTheCogAndTheCogIsTheTruthsMassCent
         (Eigen::AngleAxisd(last.roll, Eigen::Vector3d::UnitX()) *
          Eigen::AngleAxisd(last.pitch, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(last.yaw, Eigen::Vector3d::UnitZ())).matrix();
-    const Eigen::Vector3d com_u = r_wu.transpose() * (com - last.u_origin_W);
+    const Eigen::Vector3d com_u = r_wu.transpose() * (com - last.p_GUo);
     SensorConfig c;
     c.sample_rate = 100;
     const auto samples = SampleSensors(res.records, 100, c, 1);

@@ -137,7 +137,7 @@ ExcavatorModel Model() {
 TruthRecord Record(double t, double cop_x, SupportEdge edge) {
   TruthRecord r;
   r.t = t;
-  r.contact_force_W = Eigen::Vector3d(0, 0, 300.0);
+  r.contact_force_G = Eigen::Vector3d(0, 0, 300.0);
   r.cop_U = Eigen::Vector2d(cop_x, 0.0);
   r.edge_load = edge;
   return r;

@@ -86,7 +86,7 @@ TEST(SlopeFrame, TheImuTruthSeesTheSlope) {
                                 Eigen::AngleAxisd(r.roll, Eigen::Vector3d::UnitX())).matrix();
   const Eigen::Vector3d up_u(-std::sin(u.pitch), std::sin(u.roll) * std::cos(u.pitch),
                              std::cos(u.roll) * std::cos(u.pitch));
-  const Eigen::Vector3d f = r_gu.transpose() * r.com_a[0] + g * up_u;
+  const Eigen::Vector3d f = r_gu.transpose() * r.com_acc_G[0] + g * up_u;
   EXPECT_LT((u.specific_force - f).norm(), 1e-9) << u.specific_force.transpose() << " / "
                                                  << f.transpose();
   // The machine's own tilt on its ground stays small (the plane-relative attitude).

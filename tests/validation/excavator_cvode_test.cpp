@@ -93,9 +93,9 @@ TEST_P(CvodeAgreement, CopMatchesRungeKuttaMersonAndPhysicsHolds) {
   const double weight = TotalMass(cv_sys) * cv_sc.gravity;
   for (const TruthRecord& r : cv.records) {
     EXPECT_LT(r.newton_residual, 1e-10 * weight) << "t = " << r.t;
-    if (r.contact_force_W.z() > 0.05 * weight) {
-      EXPECT_NEAR(r.zmp_W.x(), r.cop_W.x(), 1e-9) << "t = " << r.t;
-      EXPECT_NEAR(r.zmp_W.y(), r.cop_W.y(), 1e-9) << "t = " << r.t;
+    if (r.contact_force_G.z() > 0.05 * weight) {
+      EXPECT_NEAR(r.zmp_G.x(), r.cop_G.x(), 1e-9) << "t = " << r.t;
+      EXPECT_NEAR(r.zmp_G.y(), r.cop_G.y(), 1e-9) << "t = " << r.t;
     }
     EXPECT_LT(r.constraint_error, 1e-8) << "t = " << r.t;
   }
