@@ -22,7 +22,7 @@ ScopeBox FixedErrorScope(double half_width) {
 }
 
 ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
-                             const MassMotion& at_s, const CylinderState& cyl,
+                             const MassMotion& motion, const CylinderState& cyl,
                              const Eigen::Vector3d& d1, const Eigen::Vector3d& max_accel,
                              bool rotational_inertia, const Eigen::Vector3d& g_U) {
   // Sensitivities S_k: the motion at rest in this posture for a unit stroke acceleration of one
@@ -45,7 +45,7 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
     sens[k] = mk.accelerationSums(u, rotational_inertia);
   }
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
-  ZmpSums base = ZmpMomentSums(mk.masses(), at_s, g_U);
+  ZmpSums base = ZmpMomentSums(mk.masses(), motion, g_U);
   for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
   const Eigen::Vector3d com = mk.centreOfMass();
 
@@ -74,9 +74,9 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState
   if (!s.ok()) return ScopeBox{};
   MassKinematics mk(kin);
   mk.setPosture(s.value, swing.angle);
-  MassMotion at_s;
-  mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &at_s);
-  return KinematicErrorScope(mk, s.value, at_s, cyl, StrokeToAngleRates(kin, s.value, cyl.length),
+  MassMotion motion;
+  mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &motion);
+  return KinematicErrorScope(mk, s.value, motion, cyl, StrokeToAngleRates(kin, s.value, cyl.length),
                              max_accel, rotational_inertia, g_U);
 }
 

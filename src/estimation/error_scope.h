@@ -26,12 +26,12 @@ struct ScopeBox {
 };
 
 // Scope at the posture and rates of s (mk's posture set to s and the swing angle), given the
-// motion at_s = mk.motion(s, swing rate, swing accel) and the stroke accelerations that go with
+// motion `motion` = mk.motion(s, swing rate, swing accel) and the stroke accelerations that go with
 // s (cyl.accel; cyl.length the lengths of s): a_i0 = a_i(s) - sum_k S_ik L''_k. max_accel the
 // bound A_k per cylinder [m/s^2]; g_U gravity in U; d1 = dq/dL per cylinder at s
 // (StrokeToAngleRates). Arithmetic only.
 ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
-                             const MassMotion& at_s, const CylinderState& cyl,
+                             const MassMotion& motion, const CylinderState& cyl,
                              const Eigen::Vector3d& d1, const Eigen::Vector3d& max_accel,
                              bool rotational_inertia, const Eigen::Vector3d& g_U);
 

@@ -92,7 +92,7 @@ void RegisterEstimator(EstimatorEntry entry) {
   MutableRegistry().push_back(std::move(entry));
 }
 
-const EstimatorEntry& FindEstimator(const std::string& name) {
+const EstimatorEntry& LookUpEstimator(const std::string& name) {
   for (const auto& e : EstimatorRegistry()) {
     if (e.name == name) return e;
   }
@@ -102,12 +102,12 @@ const EstimatorEntry& FindEstimator(const std::string& name) {
 }
 
 EstimatorParams ReadParamsFor(const std::string& name, const YamlMap& map, double sample_period) {
-  return ReadEstimatorParams(map, sample_period, name, FindEstimator(name).param_sections);
+  return ReadEstimatorParams(map, sample_period, name, LookUpEstimator(name).param_sections);
 }
 
 std::unique_ptr<Estimator> MakeEstimator(const std::string& name, const EstimatorParams& params,
                                          const ExcavatorKinematics& kin) {
-  return FindEstimator(name).make(kin, params);
+  return LookUpEstimator(name).make(kin, params);
 }
 
 }  // namespace tiplab

@@ -41,7 +41,7 @@ const std::deque<EstimatorEntry>& EstimatorRegistry();
 // estimator). Not thread-safe: register before loading experiments and starting runs.
 void RegisterEstimator(EstimatorEntry entry);
 // Throws std::invalid_argument for an unknown name, listing the known ones.
-const EstimatorEntry& FindEstimator(const std::string& name);
+const EstimatorEntry& LookUpEstimator(const std::string& name);
 const std::vector<std::string>& EstimatorNames();
 
 // This estimator's parameters from its params map (strict: only its own keys).

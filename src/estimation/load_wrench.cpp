@@ -118,15 +118,16 @@ WrenchInU ExternalWrenchInU(const ExcavatorModel& model, const PlanarWrench& w,
                             double swing_angle) {
   const double c = std::cos(swing_angle), s = std::sin(swing_angle), y = model.mechanism_y;
   const Eigen::Vector3d f(c * w.fx, s * w.fx, w.fz);
-  const Eigen::Vector3d m_s(y * w.fz, -w.m0, -y * w.fx);
-  const Eigen::Vector3d o(model.swing.axis_x, 0.0, model.swing.bearing_height);
-  const Eigen::Vector3d m_u =
-      Eigen::Vector3d(c * m_s.x() - s * m_s.y(), s * m_s.x() + c * m_s.y(), m_s.z()) + o.cross(f);
+  const Eigen::Vector3d m_S(y * w.fz, -w.m0, -y * w.fx);
+  const Eigen::Vector3d p_UoSo_U(model.swing.axis_x, 0.0, model.swing.bearing_height);
+  const Eigen::Vector3d m_U = Eigen::Vector3d(c * m_S.x() - s * m_S.y(), s * m_S.x() + c * m_S.y(),
+                                              m_S.z()) +
+                              p_UoSo_U.cross(f);
   WrenchInU out;
   out.force = f;
   out.sums.fz = -f.z();
-  out.sums.mx = m_u.y();
-  out.sums.my = -m_u.x();
+  out.sums.mx = m_U.y();
+  out.sums.my = -m_U.x();
   return out;
 }
 

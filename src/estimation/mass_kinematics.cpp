@@ -63,14 +63,14 @@ void MassKinematics::setPosture(const MechanismState& s, double swing_angle) {
     return Eigen::Vector3d(c_psi_ * v.x() - s_psi_ * v.y(), s_psi_ * v.x() + c_psi_ * v.y(),
                            v.z());
   };
-  p_u_[0] = under_com_;
-  rp_u_[0].setZero();
-  rp_u_[1] = rot_z(upper_com_);
+  com_U_[0] = under_com_;
+  p_SoXcm_U_[0].setZero();
+  p_SoXcm_U_[1] = rot_z(upper_com_);
   for (int i = 0; i < kNumLinks; ++i) {
     const Eigen::Vector2d com = o[i] + r_com_[i];
-    rp_u_[BodySlot(Link(i))] = rot_z(Eigen::Vector3d(com.x(), com_y_[i], com.y()));
+    p_SoXcm_U_[BodySlot(Link(i))] = rot_z(Eigen::Vector3d(com.x(), com_y_[i], com.y()));
   }
-  for (int i = 1; i < kNumBodies; ++i) p_u_[i] = swing_origin_ + rp_u_[i];
+  for (int i = 1; i < kNumBodies; ++i) com_U_[i] = swing_origin_ + p_SoXcm_U_[i];
 }
 
 void MassKinematics::motion(const MechanismState& s, double swing_rate, double swing_accel,
@@ -90,8 +90,8 @@ void MassKinematics::motion(const MechanismState& s, double swing_rate, double s
   Carry(r_bucket_, w[1], al[1], ov[1], oa[1], &ov[2], &oa[2]);
   Carry(r_rocker_, w[1], al[1], ov[1], oa[1], &ov[3], &oa[3]);
   Carry(r_link_, w[3], al[3], ov[3], oa[3], &ov[4], &oa[4]);
-  // Into U: v_U = R v + w_s x R p, a_U = R a + 2 w_s x R v + al_s x R p + w_s x (w_s x R p),
-  // w_s = swing_rate z (R p relative to the swing origin).
+  // Into U: v_U = R v + w_US x R p, a_U = R a + 2 w_US x R v + al_US x R p + w_US x (w_US x R p),
+  // w_US = swing_rate z (R p = p_SoXcm_U, relative to the swing origin So).
   auto rot_z = [&](double x, double z) {
     return Eigen::Vector3d(c_psi_ * x, s_psi_ * x, z);
   };
@@ -99,23 +99,23 @@ void MassKinematics::motion(const MechanismState& s, double swing_rate, double s
     return Eigen::Vector3d(-k * v.y(), k * v.x(), 0.0);
   };
   BodyMotions& b = out->bodies;
-  b[0].com = p_u_[0];
+  b[0].com = com_U_[0];
   b[0].com_vel.setZero();
   b[0].com_acc.setZero();
   for (int i = 1; i < kNumBodies; ++i) {
-    Eigen::Vector3d v_s = Eigen::Vector3d::Zero(), a_s = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v_SXcm_U = Eigen::Vector3d::Zero(), a_SXcm_U = Eigen::Vector3d::Zero();
     if (i >= 2) {
       Eigen::Vector2d cv, ca;
       Carry(r_com_[i - 2], w[i - 2], al[i - 2], ov[i - 2], oa[i - 2], &cv, &ca);
-      v_s = rot_z(cv.x(), cv.y());
-      a_s = rot_z(ca.x(), ca.y());
+      v_SXcm_U = rot_z(cv.x(), cv.y());
+      a_SXcm_U = rot_z(ca.x(), ca.y());
     }
-    const Eigen::Vector3d& rp = rp_u_[i];
-    const Eigen::Vector3d wrp = z_cross(swing_rate, rp);
-    b[i].com = p_u_[i];
-    b[i].com_vel = v_s + wrp;
-    b[i].com_acc = a_s + 2.0 * z_cross(swing_rate, v_s) + z_cross(swing_accel, rp) +
-             z_cross(swing_rate, wrp);
+    const Eigen::Vector3d& p_SoXcm_U = p_SoXcm_U_[i];
+    const Eigen::Vector3d w_cross_p = z_cross(swing_rate, p_SoXcm_U);
+    b[i].com = com_U_[i];
+    b[i].com_vel = v_SXcm_U + w_cross_p;
+    b[i].com_acc = a_SXcm_U + 2.0 * z_cross(swing_rate, v_SXcm_U) +
+                   z_cross(swing_accel, p_SoXcm_U) + z_cross(swing_rate, w_cross_p);
   }
   out->hdot_xy.setZero();
   if (rotational_inertia) {
@@ -147,7 +147,7 @@ void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_i
   linkAccelerations(s, al, oa);
   BodyMotions& b = out->bodies;
   for (int i = 0; i < kNumBodies; ++i) {
-    b[i].com = p_u_[i];
+    b[i].com = com_U_[i];
     b[i].com_vel.setZero();
     b[i].com_acc.setZero();
   }
@@ -174,7 +174,7 @@ ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
     const Eigen::Vector2d a = oa[i] + al[i] * J(r_com_[i]);
     const double m = masses_[BodySlot(Link(i))];
     const Eigen::Vector3d f(m * c_psi_ * a.x(), m * s_psi_ * a.x(), m * a.y());
-    const Eigen::Vector3d& p = p_u_[BodySlot(Link(i))];
+    const Eigen::Vector3d& p = com_U_[BodySlot(Link(i))];
     sums.fz += f.z();
     sums.mx += p.x() * f.z() - p.z() * f.x();
     sums.my += p.y() * f.z() - p.z() * f.y();
@@ -191,7 +191,7 @@ ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
 
 Eigen::Vector3d MassKinematics::centreOfMass() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int i = 0; i < kNumBodies; ++i) sum += masses_[i] * p_u_[i];
+  for (int i = 0; i < kNumBodies; ++i) sum += masses_[i] * com_U_[i];
   return sum / total_mass_;
 }
 

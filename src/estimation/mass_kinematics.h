@@ -56,8 +56,8 @@ class MassKinematics {
   // Cached posture: rotated offsets, positions in U, swing rotation.
   Eigen::Vector2d r_arm_, r_bucket_, r_rocker_, r_link_;
   std::array<Eigen::Vector2d, kNumLinks> r_com_;
-  std::array<Eigen::Vector3d, kNumBodies> p_u_;    // mass centres in U
-  std::array<Eigen::Vector3d, kNumBodies> rp_u_;   // R_US p_S (relative to the swing origin)
+  std::array<Eigen::Vector3d, kNumBodies> com_U_;         // mass centres p_UoXcm_U
+  std::array<Eigen::Vector3d, kNumBodies> p_SoXcm_U_;     // R_US p_SoXcm_S (from the swing origin)
   double c_psi_ = 1, s_psi_ = 0;
 };
 

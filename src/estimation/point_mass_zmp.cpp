@@ -4,8 +4,8 @@
 
 namespace tiplab {
 
-MassMotion ComputeMassMotion(const ExcavatorKinematics& kin, const MechanismState& s,
-                             const SwingState& swing, bool rotational_inertia) {
+MassMotion CalcMassMotion(const ExcavatorKinematics& kin, const MechanismState& s,
+                          const SwingState& swing, bool rotational_inertia) {
   MassMotion out;
   out.bodies = kin.bodyMotions(s, swing);
   if (rotational_inertia) {

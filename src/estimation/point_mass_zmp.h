@@ -29,8 +29,8 @@ struct MassMotion {
 // plane (x, z)) with acceleration alpha_link, so Hdot = I_yy alpha (sin psi, -cos psi, 0) in U
 // (psi the swing angle; I_yy about the link's mass centre, from the model; gyroscopic terms of
 // the swing neglected).
-MassMotion ComputeMassMotion(const ExcavatorKinematics& kin, const MechanismState& s,
-                             const SwingState& swing, bool rotational_inertia);
+MassMotion CalcMassMotion(const ExcavatorKinematics& kin, const MechanismState& s,
+                          const SwingState& swing, bool rotational_inertia);
 
 struct ZmpResult {
   bool ok = false;                                   // sum F_iz > 0 (the machine is pressed down)

@@ -125,7 +125,7 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
     r.objective_start.push_back(j_cur);
     log += fmt::format("{},0,start,,{:.9g},1,1\n", CsvField(es.label), j_cur);
     for (int pass = 1; pass <= train.tuning.passes; ++pass) {
-      for (const TunableParam& tp : FindEstimator(es.name).tunables) {
+      for (const TunableParam& tp : LookUpEstimator(es.name).tunables) {
         std::string best_value;
         double j_best = j_cur;
         for (const std::string& v : tp.values) {

@@ -109,7 +109,7 @@ TEST(EstimatorParams, AKeyForAnotherEstimatorIsAnError) {
                                                      name + "'"));
     }
   }
-  EXPECT_THROW(FindEstimator("kalman"), std::invalid_argument);
+  EXPECT_THROW(LookUpEstimator("kalman"), std::invalid_argument);
 }
 
 }  // namespace

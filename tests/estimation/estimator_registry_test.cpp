@@ -49,12 +49,12 @@ std::string ThrowMessage(const EstimatorEntry& e) {
 
 TEST(EstimatorRegistry, RegisteredEstimatorIsFoundMadeAndListedAfterTheBuiltIns) {
   const std::size_t built_in = EstimatorNames().size();
-  const EstimatorEntry* cog = &FindEstimator("cog");
+  const EstimatorEntry* cog = &LookUpEstimator("cog");
   RegisterEstimator(FixedEntry("fixed_point"));
   ASSERT_EQ(EstimatorNames().size(), built_in + 1);
   EXPECT_EQ(EstimatorNames().back(), "fixed_point");
-  EXPECT_EQ(&FindEstimator("cog"), cog) << "entries must not move when one is added";
-  EXPECT_EQ(FindEstimator("fixed_point").param_sections, kParamWarning);
+  EXPECT_EQ(&LookUpEstimator("cog"), cog) << "entries must not move when one is added";
+  EXPECT_EQ(LookUpEstimator("fixed_point").param_sections, kParamWarning);
   const ExcavatorKinematics kin(LoadModel(std::string(TIPLAB_SOURCE_DIR) + "/models/paper_scale.yaml"));
   auto est = MakeEstimator("fixed_point", EstimatorParams{}, kin);
   SensorSample s;
@@ -81,7 +81,7 @@ TEST(EstimatorRegistry, AnEntryWithoutFactoryIsRefused) {
   EstimatorEntry e = FixedEntry("no_factory");
   e.make = nullptr;
   EXPECT_THAT(ThrowMessage(e), HasSubstr("'no_factory' has no factory"));
-  EXPECT_THROW(FindEstimator("no_factory"), std::invalid_argument);
+  EXPECT_THROW(LookUpEstimator("no_factory"), std::invalid_argument);
 }
 
 }  // namespace

@@ -196,7 +196,7 @@ TEST(LoadSensing, TheRegistryReadsItsKeysStrictly) {
   EXPECT_EQ(p.load_sensing.min_sine, 0.2);
   // A wrong estimator key: the registry lists the known names, load_sensing among them.
   try {
-    FindEstimator("load_sensng");
+    LookUpEstimator("load_sensng");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("unknown estimator 'load_sensng'"));

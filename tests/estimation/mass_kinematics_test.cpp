@@ -29,7 +29,7 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
       const auto s = kin.jointsFromCylinders(c);
       ASSERT_TRUE(s.ok());
       const BodyMotions ref = kin.bodyMotions(s.value, swing);
-      const MassMotion ref_rot = ComputeMassMotion(kin, s.value, swing, true);
+      const MassMotion ref_rot = CalcMassMotion(kin, s.value, swing, true);
       mk.setPosture(s.value, swing.angle);
       MassMotion got;
       mk.motion(s.value, swing.rate, swing.accel, true, &got);

@@ -58,7 +58,7 @@ std::vector<StreamPoint> MakeNoisyStream(const ExcavatorKinematics& kin,
     for (int k = 0; k < 3; ++k) {
       p.sample.joint_accel[k] = s.value.qdd[k] + rng.normal(0, cfg.joint_accel_sigma);
     }
-    const ZmpResult z = PointMassZmp(kin.masses(), ComputeMassMotion(kin, s.value, p.sample.swing,
+    const ZmpResult z = PointMassZmp(kin.masses(), CalcMassMotion(kin, s.value, p.sample.swing,
                                                                      true),
                                      Eigen::Vector3d(0, 0, -kStandardGravity));
     p.true_zmp = z.zmp;

@@ -69,7 +69,7 @@ TEST(ErrorScope, KinematicScopeContainsEveryAdmissibleFdiffAndIsTight) {
           const auto s = kin.jointsFromCylinders(ca);
           EXPECT_TRUE(s.ok());
           const ZmpResult z =
-              PointMassZmp(kin.masses(), ComputeMassMotion(kin, s.value, swing, rot), kGravity);
+              PointMassZmp(kin.masses(), CalcMassMotion(kin, s.value, swing, rot), kGravity);
           return Eigen::Vector2d(z.zmp - z.com.head<2>());
         };
         const double tol = 1e-12 * model.undercarriage.track_length;
