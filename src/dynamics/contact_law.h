@@ -2,7 +2,7 @@
 // that picks a law for a ground (no Simbody types: tested on its own). The track contact
 // (dynamics/track_contact.h) integrates these pressures over each track.
 //
-// Sinkage d > 0 [m] is the depth of the track surface below the ground plane z_W = 0; d_rate
+// Sinkage d > 0 [m] is the depth of the track surface below the ground plane z_G = 0; d_rate
 // its rate [m/s] (positive while sinking); d_max the largest sinkage reached at that place of
 // the ground (laws with memory; the others ignore it). Every law has the Hunt-Crossley
 // dissipation factor (1 + 1.5 c d_rate): the pressure is zero where that factor is <= 0 (a

@@ -109,7 +109,7 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
     SimTK::Value<ContactWrench>::updDowncast(forces_.updCacheEntry(s, cache_)) = w;
     const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
     body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(
-        Vec3(w.m_Uo_W.x(), w.m_Uo_W.y(), w.m_Uo_W.z()), Vec3(w.f_W.x(), w.f_W.y(), w.f_W.z()));
+        Vec3(w.m_Uo_G.x(), w.m_Uo_G.y(), w.m_Uo_G.z()), Vec3(w.f_G.x(), w.f_G.y(), w.f_G.z()));
   }
 
   void realizeAcceleration(const State& s) const override {
@@ -150,8 +150,8 @@ ExcavatorSystem::ExcavatorSystem(const ExcavatorModel& model, const Scenario& sc
   initial_joints_ = joints.value;
   // The slope R_WG = Rx(roll) Ry(pitch): positive pitch lowers the plane's +x (a machine facing
   // +x faces downhill, and its IMU reads a positive pitch); gravity in G is g_G = R_GW g_W.
-  r_wg_ = Rotation(scenario.slope_roll, SimTK::XAxis) * Rotation(scenario.slope_pitch, SimTK::YAxis);
-  gravity_ = ~r_wg_ * Vec3(0, 0, -scenario.gravity);
+  R_WG_ = Rotation(scenario.slope_roll, SimTK::XAxis) * Rotation(scenario.slope_pitch, SimTK::YAxis);
+  gravity_ = ~R_WG_ * Vec3(0, 0, -scenario.gravity);
   switches_.friction = scenario.friction;
   switches_.damping = scenario.contact_damping;
 
@@ -187,7 +187,7 @@ void ExcavatorSystem::buildBodies() {
   const MechanismPins& p = model_.pins;
   const double y = model_.mechanism_y;
   const auto s3 = [y](const PlanePoint& q) { return Vec3(q.x(), y, q.y()); };
-  const Vec3 origin_s(model_.swing.axis_x, 0, model_.swing.bearing_height);
+  const Vec3 p_UoSo_U(model_.swing.axis_x, 0, model_.swing.bearing_height);
 
   SimTK::Body::Rigid u_body(MassPropertiesAt(model_.undercarriage.inertial, Vec3(0)));
   MobilizedBody::Free u(matter_.Ground(), Transform(), u_body, Transform());
@@ -196,10 +196,10 @@ void ExcavatorSystem::buildBodies() {
   // constrained dynamics at every step for nothing.
   MobilizedBody s;
   if (swingIsLocked()) {
-    s = MobilizedBody::Weld(u, Transform(Rotation(scenario_.swing_angle, SimTK::ZAxis), origin_s),
+    s = MobilizedBody::Weld(u, Transform(Rotation(scenario_.swing_angle, SimTK::ZAxis), p_UoSo_U),
                             s_body, Transform());
   } else {
-    s = MobilizedBody::Pin(u, Transform(origin_s), s_body, Transform());
+    s = MobilizedBody::Pin(u, Transform(p_UoSo_U), s_body, Transform());
   }
 
   const auto pin = [&](MobilizedBody& parent, const Vec3& parent_origin_S,
@@ -236,9 +236,9 @@ void ExcavatorSystem::buildContact() {
 std::array<double, 3> ExcavatorSystem::holdingForces() const {
   // Virtual work: each cylinder length depends on one joint (the bucket's through the rocker),
   // so F_j dL_j/dq_j + sum_i m_i g_S . dp_i/dq_j = 0.
-  const Rotation r_swing(scenario_.swing_angle, SimTK::ZAxis);
-  const Vec3 g_s = ~r_swing * gravity_;
-  const Eigen::Vector2d g_plane(g_s[0], g_s[2]);
+  const Rotation R_US(scenario_.swing_angle, SimTK::ZAxis);
+  const Vec3 g_S = ~R_US * gravity_;
+  const Eigen::Vector2d g_plane(g_S[0], g_S[2]);
   Eigen::Vector3d generalized = Eigen::Vector3d::Zero();
   const Link links[kNumLinks] = {Link::kBoom, Link::kArm, Link::kBucket, Link::kRocker,
                                  Link::kConnectingLink};
@@ -340,14 +340,14 @@ void ExcavatorSystem::lockUndercarriage() {
 }
 
 UndercarriageMotion ExcavatorSystem::undercarriageMotion(const State& s) const {
-  const Transform& x_wu = bodies_[0].getBodyTransform(s);
-  const SimTK::SpatialVec& v_wu = bodies_[0].getBodyVelocity(s);
+  const Transform& X_GU = bodies_[0].getBodyTransform(s);
+  const SimTK::SpatialVec& V_GU = bodies_[0].getBodyVelocity(s);
   UndercarriageMotion m;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m.R_WU(i, j) = x_wu.R()[i][j];
-    m.p_WUo[i] = x_wu.p()[i];
-    m.w_WU[i] = v_wu[0][i];
-    m.v_WUo[i] = v_wu[1][i];
+    for (int j = 0; j < 3; ++j) m.R_GU(i, j) = X_GU.R()[i][j];
+    m.p_GUo[i] = X_GU.p()[i];
+    m.w_GU[i] = V_GU[0][i];
+    m.v_GUo[i] = V_GU[1][i];
   }
   return m;
 }

@@ -55,7 +55,7 @@ class ExcavatorSystem {
   int rowsPerTrack() const { return model_.undercarriage.contact_points_along; }
   SimTK::Vec3 gravity() const { return gravity_; }  // g_G, in G (Simbody's Ground) [m/s^2]
   // R_WG: the ground plane's frame G in the gravity-aligned world W (the slope).
-  const SimTK::Rotation& planeInWorld() const { return r_wg_; }
+  const SimTK::Rotation& planeInWorld() const { return R_WG_; }
   ContactSwitches contactSwitches() const { return switches_; }
   bool swingIsLocked() const { return scenario_.swing_amplitude == 0.0; }
   // A point given in S coordinates at the reference pose, as a station of the body's frame.
@@ -92,7 +92,7 @@ class ExcavatorSystem {
   std::unique_ptr<ExcavatorKinematics> kin_;
   MechanismState initial_joints_;
   SimTK::Vec3 gravity_;  // g_G [m/s^2]
-  SimTK::Rotation r_wg_;  // R_WG (slope)
+  SimTK::Rotation R_WG_;  // R_WG (slope)
   ContactSwitches switches_;
   std::unique_ptr<CylinderDrive> drive_;  // before system_: its force element refers to it
 

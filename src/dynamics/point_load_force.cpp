@@ -12,7 +12,7 @@ class PointLoadImpl final : public SimTK::Force::Custom::Implementation {
   explicit PointLoadImpl(const ExcavatorSystem& sys) : sys_(sys) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
-    const Vec3 down = sys_.gravity() / sys_.gravity().norm();  // in W
+    const Vec3 down = sys_.gravity() / sys_.gravity().norm();  // in G
     for (const PointLoad& l : sys_.scenario().point_loads) {
       const SimTK::MobilizedBody& b = sys_.body(l.body);
       b.applyForceToBodyPoint(s, sys_.stationOnBody(l.body, l.point_S),
@@ -41,8 +41,8 @@ std::vector<AppliedLoad> CalcPointLoads(const ExcavatorSystem& sys, const SimTK:
         sys.body(l.body).findStationLocationInGround(s, sys.stationOnBody(l.body, l.point_S));
     const Vec3 f = l.forceAt(s.getTime()) * down;
     AppliedLoad a;
-    a.force_W = Eigen::Vector3d(f[0], f[1], f[2]);
-    a.point_W = Eigen::Vector3d(p[0], p[1], p[2]);
+    a.force_G = Eigen::Vector3d(f[0], f[1], f[2]);
+    a.point_G = Eigen::Vector3d(p[0], p[1], p[2]);
     out.push_back(a);
   }
   return out;

@@ -1,5 +1,5 @@
 // The Simbody side of dynamics/point_load.h: the force element, and the loads' forces and
-// points in W for the truth records.
+// points in G for the truth records.
 #pragma once
 
 #include <vector>
@@ -14,11 +14,11 @@ class ExcavatorSystem;
 // One force element applying every load of the scenario (none: nothing is added).
 void AddPointLoadForce(const ExcavatorSystem& sys, SimTK::GeneralForceSubsystem& forces);
 
-// A load's force (along gravity) and its point of application, both in W, at a state realized
+// A load's force (along gravity) and its point of application, both in G, at a state realized
 // to Stage::Position.
 struct AppliedLoad {
-  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // [N]
-  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();  // [m]
+  Eigen::Vector3d force_G = Eigen::Vector3d::Zero();  // [N]
+  Eigen::Vector3d point_G = Eigen::Vector3d::Zero();  // [m]
 };
 std::vector<AppliedLoad> CalcPointLoads(const ExcavatorSystem& sys, const SimTK::State& s);
 

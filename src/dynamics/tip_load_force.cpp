@@ -20,7 +20,7 @@ class TipLoadImpl final : public SimTK::Force::Custom::Implementation {
     for (std::size_t i = 0; i < l.payload.size(); ++i) {
       const PayloadStep& st = sys_.scenario().loads.payload.steps[l.payload_step[i]];
       bucket.applyForceToBodyPoint(s, sys_.stationOnBody(BodyIndex::kBucket, st.com_S),
-                                   ToVec3(l.payload[i].force_W), body_forces);
+                                   ToVec3(l.payload[i].force_G), body_forces);
     }
     const Eigen::Vector3d f = l.groundAtTip();
     if (f.squaredNorm() > 0) {
@@ -56,8 +56,8 @@ TipLoads CalcTipLoads(const ExcavatorSystem& sys, const SimTK::State& s) {
   for (const PayloadSchedule::Share& sh : loads.payload.sharesAt(t)) {
     const PayloadStep& st = loads.payload.steps[sh.step];
     AppliedLoad a;
-    a.force_W = sh.mass * ToEigen(sys.gravity());
-    a.point_W = ToEigen(bucket.findStationLocationInGround(
+    a.force_G = sh.mass * ToEigen(sys.gravity());
+    a.point_G = ToEigen(bucket.findStationLocationInGround(
         s, sys.stationOnBody(BodyIndex::kBucket, st.com_S)));
     out.payload.push_back(a);
     out.payload_step.push_back(sh.step);
@@ -68,18 +68,18 @@ TipLoads CalcTipLoads(const ExcavatorSystem& sys, const SimTK::State& s) {
       BodyIndex::kBucket, Eigen::Vector3d(m.pins.bucket_tip.x(), m.mechanism_y, m.pins.bucket_tip.y()));
   const Vec3 p = bucket.findStationLocationInGround(s, tip);
   const Vec3 v = bucket.findStationVelocityInGround(s, tip);
-  out.tip_W = ToEigen(p);
+  out.tip_G = ToEigen(p);
   out.penetration = -p[2];
   if (loads.tip_force) {
     Eigen::Vector3d f = loads.tip_force->at(t);
     if (loads.tip_force->frame == TipForceSeries::Frame::kUpper) {
       f = ToEigen(sys.body(BodyIndex::kUpper).getBodyRotation(s) * ToVec3(f));
     }
-    out.prescribed_W = f;
+    out.prescribed_G = f;
   }
-  if (loads.digging) out.digging_W = loads.digging->force(out.penetration, ToEigen(v));
+  if (loads.digging) out.digging_G = loads.digging->force(out.penetration, ToEigen(v));
   if (loads.bucket_ground) {
-    out.contact_W = loads.bucket_ground->force(out.penetration, -v[2], ToEigen(v),
+    out.contact_G = loads.bucket_ground->force(out.penetration, -v[2], ToEigen(v),
                                                sys.contactSwitches(), &out.contact_normal);
   }
   return out;

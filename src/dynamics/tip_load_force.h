@@ -17,14 +17,14 @@ struct TipLoads {
   std::vector<AppliedLoad> payload;  // the scheduled payload's weights at their points
   std::vector<int> payload_step;     // the schedule's step of each
   double payload_mass = 0;           // carried by the schedule now [kg]
-  Eigen::Vector3d tip_W = Eigen::Vector3d::Zero();           // bucket tip D2 [m]
+  Eigen::Vector3d tip_G = Eigen::Vector3d::Zero();           // bucket tip D2 [m]
   double penetration = 0;                                    // -z_G of the tip [m]
-  Eigen::Vector3d prescribed_W = Eigen::Vector3d::Zero();    // tip_force series, in G [N]
-  Eigen::Vector3d digging_W = Eigen::Vector3d::Zero();       // digging law [N]
-  Eigen::Vector3d contact_W = Eigen::Vector3d::Zero();       // bucket-ground contact [N]
+  Eigen::Vector3d prescribed_G = Eigen::Vector3d::Zero();    // tip_force series, in G [N]
+  Eigen::Vector3d digging_G = Eigen::Vector3d::Zero();       // digging law [N]
+  Eigen::Vector3d contact_G = Eigen::Vector3d::Zero();       // bucket-ground contact [N]
   double contact_normal = 0;                                 // its normal part [N]
   // Everything the ground (or a user's measurement of it) applies at the tip [N].
-  Eigen::Vector3d groundAtTip() const { return prescribed_W + digging_W + contact_W; }
+  Eigen::Vector3d groundAtTip() const { return prescribed_G + digging_G + contact_G; }
 };
 
 // Nothing is added when the scenario has no `loads` besides point loads.

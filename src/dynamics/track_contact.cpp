@@ -103,14 +103,14 @@ TrackContact::TrackContact(const Undercarriage& uc, const GroundParams& g,
 }
 
 void TrackContact::sinkageFields(const UndercarriageMotion& m, Affine* d, Affine* dr) const {
-  // A point (x, y) of U's track plane is at r = R (x, y, 0) from U's origin; d = -z_W and
+  // A point (x, y) of U's track plane is at r = R (x, y, 0) from U's origin; d = -z_G and
   // d' = -(v_o + w x r)_z, with (w x r)_z = w_x r_y - w_y r_x.
-  const Eigen::Matrix3d& r = m.R_WU;
-  d->c0 = -m.p_WUo.z();
+  const Eigen::Matrix3d& r = m.R_GU;
+  d->c0 = -m.p_GUo.z();
   d->cx = -r(2, 0);
   d->cy = -r(2, 1);
-  const Eigen::Vector3d& w = m.w_WU;
-  dr->c0 = -m.v_WUo.z();
+  const Eigen::Vector3d& w = m.w_GU;
+  dr->c0 = -m.v_GUo.z();
   dr->cx = -w.x() * r(1, 0) + w.y() * r(0, 0);
   dr->cy = -w.x() * r(1, 1) + w.y() * r(0, 1);
 }
@@ -282,16 +282,16 @@ ContactWrench TrackContact::calcWrench(const UndercarriageMotion& m, const doubl
     t.x_min = mo.p > 0 ? mo.x_min : 0.0;
     t.x_max = mo.p > 0 ? mo.x_max : 0.0;
     // The normal load and the friction act at U's point under the track's centre of pressure.
-    const Eigen::Vector3d r = m.R_WU * Eigen::Vector3d(t.cop_U.x(), t.cop_U.y(), 0.0);
-    const Eigen::Vector3d v = m.v_WUo + m.w_WU.cross(r);
-    t.slip_W = v.head<2>();
+    const Eigen::Vector3d r = m.R_GU * Eigen::Vector3d(t.cop_U.x(), t.cop_U.y(), 0.0);
+    const Eigen::Vector3d v = m.v_GUo + m.w_GU.cross(r);
+    t.slip_G = v.head<2>();
     if (sw_.friction) {
       const double cap = friction_.capacity(t.normal, t.loaded_area);
-      t.friction_W = friction_.force(cap, t.slip_W, bristle ? bristle + 2 * k : nullptr);
+      t.friction_G = friction_.force(cap, t.slip_G, bristle ? bristle + 2 * k : nullptr);
     }
-    const Eigen::Vector3d f(t.friction_W.x(), t.friction_W.y(), t.normal);
-    w.f_W += f;
-    w.m_Uo_W += r.cross(f);
+    const Eigen::Vector3d f(t.friction_G.x(), t.friction_G.y(), t.normal);
+    w.f_G += f;
+    w.m_Uo_G += r.cross(f);
   }
   return w;
 }
@@ -314,7 +314,7 @@ void TrackContact::calcRates(const UndercarriageMotion& m, const ContactWrench& 
   }
   if (frictionCount() > 0) {
     for (int k = 0; k < 2; ++k) {
-      const Eigen::Vector2d r = friction_.rate(w.track[k].slip_W, z + nm + 2 * k);
+      const Eigen::Vector2d r = friction_.rate(w.track[k].slip_G, z + nm + 2 * k);
       zdot[nm + 2 * k] = r.x();
       zdot[nm + 2 * k + 1] = r.y();
     }

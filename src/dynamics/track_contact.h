@@ -2,9 +2,9 @@
 // pressure of a ContactLaw turned into one wrench on the undercarriage U, the friction of each
 // track, the states the contact carries, the readout the truth records use, the elastic energy.
 //
-// Frames: W the ground plane's frame (z_W up out of the ground, the plane z_W = 0); U the
+// Frames: G the ground plane's frame (z_G up out of the ground, the plane z_G = 0); U the
 // undercarriage (track bottoms in z_U = 0; track 0 right, centre y_U = -gauge/2; track 1 left).
-// A rigid track's sinkage d = -z_W of its bottom point (x, y) is affine over the track's
+// A rigid track's sinkage d = -z_G of its bottom point (x, y) is affine over the track's
 // rectangle: d = d0 + a x + b y; so is its rate.
 //
 // Formulations (undercarriage.contact_formulation):
@@ -39,28 +39,28 @@
 
 namespace tiplab {
 
-// U's pose and velocity in W.
+// U's pose and velocity in G.
 struct UndercarriageMotion {
-  Eigen::Matrix3d R_WU = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d p_WUo = Eigen::Vector3d::Zero();  // U's origin [m]
-  Eigen::Vector3d w_WU = Eigen::Vector3d::Zero();   // angular velocity, in W [rad/s]
-  Eigen::Vector3d v_WUo = Eigen::Vector3d::Zero();  // velocity of U's origin, in W [m/s]
+  Eigen::Matrix3d R_GU = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_GUo = Eigen::Vector3d::Zero();  // U's origin [m]
+  Eigen::Vector3d w_GU = Eigen::Vector3d::Zero();   // angular velocity, in G [rad/s]
+  Eigen::Vector3d v_GUo = Eigen::Vector3d::Zero();  // velocity of U's origin, in G [m/s]
 };
 
 // Load of one track.
 struct TrackLoad {
-  double normal = 0;                                 // normal force along z_W [N]
+  double normal = 0;                                 // normal force along z_G [N]
   Eigen::Vector2d cop_U = Eigen::Vector2d::Zero();   // where it acts, U's (x, y) [m]; centre if unloaded
   double loaded_area = 0;                            // [m^2]
   double x_min = 0, x_max = 0;                       // loaded extent along x_U [m] (when normal > 0)
-  Eigen::Vector2d slip_W = Eigen::Vector2d::Zero();      // velocity of U's point at cop_U, W (x, y) [m/s]
-  Eigen::Vector2d friction_W = Eigen::Vector2d::Zero();  // friction force on U, W (x, y) [N]
+  Eigen::Vector2d slip_G = Eigen::Vector2d::Zero();      // velocity of U's point at cop_U, G (x, y) [m/s]
+  Eigen::Vector2d friction_G = Eigen::Vector2d::Zero();  // friction force on U, G (x, y) [N]
 };
 
 struct ContactWrench {
   std::array<TrackLoad, 2> track;
-  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();     // total force on U, in W [N]
-  Eigen::Vector3d m_Uo_W = Eigen::Vector3d::Zero();  // its moment about U's origin, in W [N m]
+  Eigen::Vector3d f_G = Eigen::Vector3d::Zero();     // total force on U, in G [N]
+  Eigen::Vector3d m_Uo_G = Eigen::Vector3d::Zero();  // its moment about U's origin, in G [N m]
 };
 
 // A point of the readout grid (contact_points_along x contact_points_across per track; in the

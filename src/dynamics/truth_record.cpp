@@ -25,14 +25,14 @@ Eigen::Vector3d ToEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]
 struct Attitude {
   double roll, pitch, yaw, roll_rate, pitch_rate, yaw_rate;
 };
-Attitude AttitudeOf(const SimTK::Rotation& r_wb, const Vec3& w_b) {
+Attitude AttitudeOf(const SimTK::Rotation& r_wb, const Vec3& w_GB_B) {
   const Vec3 a = r_wb.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence,
                                                             SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
   Attitude out{a[2], a[1], a[0], 0, 0, 0};
   const double sr = std::sin(out.roll), cr = std::cos(out.roll);
-  const double qr = w_b[1] * sr + w_b[2] * cr;
-  out.roll_rate = w_b[0] + qr * std::tan(out.pitch);
-  out.pitch_rate = w_b[1] * cr - w_b[2] * sr;
+  const double qr = w_GB_B[1] * sr + w_GB_B[2] * cr;
+  out.roll_rate = w_GB_B[0] + qr * std::tan(out.pitch);
+  out.pitch_rate = w_GB_B[1] * cr - w_GB_B[2] * sr;
   out.yaw_rate = qr / std::cos(out.pitch);
   return out;
 }
@@ -78,22 +78,22 @@ SupportEdge EdgeLoadOf(const std::vector<ReadoutPoint>& points, const std::vecto
 
 struct BodyMass {
   double m;
-  Eigen::Vector3d c;    // mass centre in W [m]
-  Eigen::Matrix3d i_W;  // central inertia expressed in W [kg m^2]
+  Eigen::Vector3d com_G;  // p_GoBcm_G [m]
+  Eigen::Matrix3d I_G;    // central inertia expressed in G [kg m^2]
 };
 
 // Static and dynamic energy stability margins about the four edges of the support rectangle
 // (the hull of the grid, on the track bottom z_U = 0); the least of them is kept.
-void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_wu,
-                          const Eigen::Vector3d& w_u_W, const std::vector<BodyMass>& bodies,
+void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& X_GU,
+                          const Eigen::Vector3d& w_GU, const std::vector<BodyMass>& bodies,
                           TruthRecord* r) {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
   for (const ReadoutPoint& c : sys.contact().readoutPoints()) {
     x_min = std::min(x_min, c.x), x_max = std::max(x_max, c.x);
     y_min = std::min(y_min, c.y), y_max = std::max(y_max, c.y);
   }
-  const auto w = [&x_wu](double x, double y) { return ToEigen(x_wu * Vec3(x, y, 0)); };
-  const auto dir = [&x_wu](double x, double y) { return ToEigen(x_wu.R() * Vec3(x, y, 0)); };
+  const auto w = [&X_GU](double x, double y) { return ToEigen(X_GU * Vec3(x, y, 0)); };
+  const auto dir = [&X_GU](double x, double y) { return ToEigen(X_GU.R() * Vec3(x, y, 0)); };
   struct Edge {
     SupportEdge id;
     Eigen::Vector3d a, b, out;
@@ -107,7 +107,7 @@ void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_
   const Eigen::Vector3d up = -g.normalized();
   double mass = 0;
   Eigen::Vector3d mc = Eigen::Vector3d::Zero();
-  for (const BodyMass& b : bodies) mass += b.m, mc += b.m * b.c;
+  for (const BodyMass& b : bodies) mass += b.m, mc += b.m * b.com_G;
   r->machine_com_G = mc / mass;
   r->esm = INFINITY;
   for (const Edge& e : edges) {
@@ -117,14 +117,14 @@ void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_
     r->esm_edge = e.id;
     // Kinetic energy of rotation about the edge, while the base rotates outward about it.
     const Eigen::Vector3d axis = TippingAxis(e.a, e.b, e.out, up);
-    const double w_e = w_u_W.dot(axis);
+    const double w_e = w_GU.dot(axis);
     double ke = 0;
     if (w_e > 0) {
       double i_e = 0;  // moment of inertia of all bodies about the edge line [kg m^2]
       for (const BodyMass& b : bodies) {
-        Eigen::Vector3d d = b.c - e.a;
+        Eigen::Vector3d d = b.com_G - e.a;
         d -= d.dot(axis) * axis;
-        i_e += axis.dot(b.i_W * axis) + b.m * d.squaredNorm();
+        i_e += axis.dot(b.I_G * axis) + b.m * d.squaredNorm();
       }
       ke = 0.5 * i_e * w_e * w_e;
     }
@@ -136,13 +136,13 @@ void FillStabilityMargins(const ExcavatorSystem& sys, const SimTK::Transform& x_
 // relative to the gravity-aligned W (R_WB = R_WG R_GB).
 ImuTruth MeasureImu(const ExcavatorSystem& sys, const SimTK::MobilizedBody& b,
                     const SimTK::State& s) {
-  const SimTK::Rotation& r_gb = b.getBodyRotation(s);
-  const Vec3 w_b = ~r_gb * b.getBodyAngularVelocity(s);
-  const Vec3 a_g = b.findStationAccelerationInGround(s, b.getBodyMassCenterStation(s));
+  const SimTK::Rotation& R_GB = b.getBodyRotation(s);
+  const Vec3 w_GB_B = ~R_GB * b.getBodyAngularVelocity(s);
+  const Vec3 a_GBcm = b.findStationAccelerationInGround(s, b.getBodyMassCenterStation(s));
   ImuTruth out;
-  out.specific_force = ToEigen(~r_gb * (a_g - sys.gravity()));
-  out.angular_rate = ToEigen(w_b);
-  const Attitude att = AttitudeOf(sys.planeInWorld() * r_gb, w_b);
+  out.specific_force = ToEigen(~R_GB * (a_GBcm - sys.gravity()));
+  out.angular_rate = ToEigen(w_GB_B);
+  const Attitude att = AttitudeOf(sys.planeInWorld() * R_GB, w_GB_B);
   out.roll = att.roll, out.pitch = att.pitch;
   out.roll_rate = att.roll_rate, out.pitch_rate = att.pitch_rate;
   return out;
@@ -164,11 +164,11 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   TruthRecord r;
   r.t = s.getTime();
 
-  // Contact wrench about W's origin: the track contact's wrench about U's origin, shifted.
+  // Contact wrench about Go (= W's origin): the track contact's wrench about U's origin, shifted.
   const ContactWrench cw = sys.calcContactWrench(s);
-  const SimTK::Vec3& p_wu = sys.body(BodyIndex::kUndercarriage).getBodyTransform(s).p();
-  const Eigen::Vector3d force = cw.f_W;
-  const Eigen::Vector3d moment = cw.m_Uo_W + ToEigen(p_wu).cross(force);
+  const SimTK::Vec3& p_GUo = sys.body(BodyIndex::kUndercarriage).getBodyTransform(s).p();
+  const Eigen::Vector3d force = cw.f_G;
+  const Eigen::Vector3d moment = cw.m_Uo_G + ToEigen(p_GUo).cross(force);
   r.normal_right = cw.track[0].normal;
   r.normal_left = cw.track[1].normal;
   const ContactReadout ro = sys.contactReadout(s);
@@ -183,10 +183,10 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
 
   // Undercarriage pose; the CoP in U's (x, y).
   const SimTK::MobilizedBody& u = sys.body(BodyIndex::kUndercarriage);
-  const SimTK::Transform& x_wu = u.getBodyTransform(s);
-  r.p_GUo = ToEigen(x_wu.p());
-  const Vec3 w_u = ~x_wu.R() * u.getBodyAngularVelocity(s);  // in U
-  const Attitude att = AttitudeOf(x_wu.R(), w_u);
+  const SimTK::Transform& X_GU = u.getBodyTransform(s);
+  r.p_GUo = ToEigen(X_GU.p());
+  const Vec3 w_GU_U = ~X_GU.R() * u.getBodyAngularVelocity(s);  // in U
+  const Attitude att = AttitudeOf(X_GU.R(), w_GU_U);
   r.roll = att.roll, r.pitch = att.pitch, r.yaw = att.yaw;
   r.roll_rate = att.roll_rate, r.pitch_rate = att.pitch_rate, r.yaw_rate = att.yaw_rate;
   for (int i = 0; i < kNumImuSites; ++i) {
@@ -198,8 +198,8 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     r.upper_roll_rate = up.roll_rate, r.upper_pitch_rate = up.pitch_rate;
     r.upper_yaw_rate = up.angular_rate.z();
   }
-  const Vec3 cop_u = ~x_wu * Vec3(r.cop_G.x(), r.cop_G.y(), 0.0);
-  r.cop_U = Eigen::Vector2d(cop_u[0], cop_u[1]);
+  const Vec3 cop3_U = ~X_GU * Vec3(r.cop_G.x(), r.cop_G.y(), 0.0);
+  r.cop_U = Eigen::Vector2d(cop3_U[0], cop3_U[1]);
 
   // Full dynamics: the wrench the ground must supply is the rate of change of momentum minus
   // gravity, summed over bodies: F = sum m (a - g), M_O = sum c x m (a - g) + I alpha + w x I w.
@@ -215,10 +215,10 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     const Vec3 a = b.findStationAccelerationInGround(s, mp.getMassCenter());
     const Vec3 w = b.getBodyAngularVelocity(s);
     const Vec3 al = b.getBodyAngularAcceleration(s);
-    // Central inertia expressed in W.
-    const SimTK::Inertia i_b = mp.calcCentralInertia();
-    const SimTK::Inertia i_w = i_b.reexpress(~b.getBodyRotation(s));
-    const Vec3 h_dot = i_w * al + w % (i_w * w);
+    // Central inertia expressed in G.
+    const SimTK::Inertia I_B = mp.calcCentralInertia();
+    const SimTK::Inertia I_G = I_B.reexpress(~b.getBodyRotation(s));
+    const Vec3 h_dot = I_G * al + w % (I_G * w);
     const Vec3 lin = mp.getMass() * (a - g);
     dyn_f += ToEigen(lin);
     dyn_m += ToEigen(c % lin + h_dot);
@@ -227,27 +227,27 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
     r.com_G[i] = ToEigen(c);
     r.com_vel_G[i] = ToEigen(v);
     r.com_acc_G[i] = ToEigen(a);
-    const SimTK::Mat33 i_w33 = i_w.toMat33();
+    const SimTK::Mat33 I_G33 = I_G.toMat33();
     Eigen::Matrix3d i_e;
     for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) i_e(row, col) = i_w33(row, col);
+      for (int col = 0; col < 3; ++col) i_e(row, col) = I_G33(row, col);
     }
     masses.push_back(BodyMass{mp.getMass(), ToEigen(c), i_e});
   }
   // External loads (dynamics/point_load.h) push on the bodies besides gravity and the ground:
   // the ground supplies the dynamics' wrench less theirs.
   for (const AppliedLoad& l : CalcPointLoads(sys, s)) {
-    r.external_force_G += l.force_W;
-    r.external_moment_G += l.point_W.cross(l.force_W);
+    r.external_force_G += l.force_G;
+    r.external_moment_G += l.point_G.cross(l.force_G);
   }
   {
     const TipLoads tl = CalcTipLoads(sys, s);
     for (const AppliedLoad& l : tl.payload) {
-      r.external_force_G += l.force_W;
-      r.external_moment_G += l.point_W.cross(l.force_W);
+      r.external_force_G += l.force_G;
+      r.external_moment_G += l.point_G.cross(l.force_G);
     }
     r.bucket_ground_force_G = tl.groundAtTip();
-    r.bucket_tip_G = tl.tip_W;
+    r.bucket_tip_G = tl.tip_G;
     r.bucket_ground_normal = tl.contact_normal;
     r.scheduled_payload = tl.payload_mass;
     r.external_force_G += r.bucket_ground_force_G;
@@ -255,7 +255,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   }
   dyn_f -= r.external_force_G;
   dyn_m -= r.external_moment_G;
-  FillStabilityMargins(sys, x_wu, ToEigen(u.getBodyAngularVelocity(s)), masses, &r);
+  FillStabilityMargins(sys, X_GU, ToEigen(u.getBodyAngularVelocity(s)), masses, &r);
   r.zmp_G = PlanePoint0(dyn_f, dyn_m);
   r.newton_residual = (force + mg + r.external_force_G - ma).norm();
 

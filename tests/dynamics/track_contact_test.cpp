@@ -42,7 +42,7 @@ GroundParams Elastic(double k, double e, double c) {
 // A flat track at uniform sinkage d (U's origin at z = -d, level, at rest).
 UndercarriageMotion Level(double d) {
   UndercarriageMotion m;
-  m.p_WUo = Eigen::Vector3d(0, 0, -d);
+  m.p_GUo = Eigen::Vector3d(0, 0, -d);
   return m;
 }
 
@@ -50,12 +50,12 @@ UndercarriageMotion Level(double d) {
 UndercarriageMotion Tilted(double pitch, double roll, double z, const Eigen::Vector3d& w,
                            double vz) {
   UndercarriageMotion m;
-  m.R_WU = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  m.R_GU = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                .toRotationMatrix();
-  m.p_WUo = Eigen::Vector3d(0.01, -0.02, z);
-  m.w_WU = w;
-  m.v_WUo = Eigen::Vector3d(0.0, 0.0, vz);
+  m.p_GUo = Eigen::Vector3d(0.01, -0.02, z);
+  m.w_GU = w;
+  m.v_GUo = Eigen::Vector3d(0.0, 0.0, vz);
   return m;
 }
 
@@ -123,7 +123,7 @@ TEST(TrackContact, PatchIntegralMatchesAVeryFineGrid) {
         // And the grid does converge to it: the finer grid is the closer one.
         EXPECT_LE(std::abs(ta.normal - t2.normal), std::abs(ta.normal - t1.normal) + kRound * t2.normal);
       }
-      EXPECT_NEAR((a.m_Uo_W - g2.m_Uo_W).norm(), 0.0, (g1.m_Uo_W - g2.m_Uo_W).norm() + kRound * total)
+      EXPECT_NEAR((a.m_Uo_G - g2.m_Uo_G).norm(), 0.0, (g1.m_Uo_G - g2.m_Uo_G).norm() + kRound * total)
           << c.what << " e " << e;
       // Elastic energy (no damping clip) the same way.
       const double e1 = coarse.calcEnergy(c.m), e2 = fine.calcEnergy(c.m);
@@ -160,8 +160,8 @@ TEST(TrackContact, LinearPatchIsExactWithOneSection) {
   const TrackContact many(ScaleTracks("patch", 20, 2, 37), g, ContactSwitches{});
   const UndercarriageMotion m = Tilted(0.006, 0.004, -2.5e-4, Eigen::Vector3d(0.2, 0.4, 0), 0.01);
   const ContactWrench a = one.calcWrench(m, nullptr), b = many.calcWrench(m, nullptr);
-  EXPECT_NEAR((a.f_W - b.f_W).norm(), 0.0, 1e-10 * b.f_W.norm());
-  EXPECT_NEAR((a.m_Uo_W - b.m_Uo_W).norm(), 0.0, 1e-10 * b.f_W.norm());
+  EXPECT_NEAR((a.f_G - b.f_G).norm(), 0.0, 1e-10 * b.f_G.norm());
+  EXPECT_NEAR((a.m_Uo_G - b.m_Uo_G).norm(), 0.0, 1e-10 * b.f_G.norm());
 }
 
 // A plate (one track's rectangle, both tracks level) at sinkage z on each soil of the table:
@@ -198,7 +198,7 @@ TEST(TrackContact, BekkerPlateOnEverySoil) {
       const ContactWrench w = c.calcWrench(Level(z), states.data());
       const double expected = k_bekker * std::pow(z, r.n) * area;
       // Rounding only: a level plate is a constant integrand.
-      EXPECT_NEAR(w.f_W.z(), expected, 1e-10 * expected) << r.name << " z " << z;
+      EXPECT_NEAR(w.f_G.z(), expected, 1e-10 * expected) << r.name << " z " << z;
     }
     const double weight = 343.7;
     EXPECT_NEAR(c.staticSinkage(weight), std::pow(weight / area / k_bekker, 1.0 / r.n),
@@ -234,12 +234,12 @@ TEST(TrackContact, PlasticSoilReloadsOnTheElasticLine) {
     for (int i = 1; i <= n; ++i) {
       const double d = from + (to - from) * i / n, rate = (to - from) / n;  // per unit "time"
       UndercarriageMotion m = Level(d);
-      m.v_WUo.z() = -rate;
+      m.v_GUo.z() = -rate;
       const ContactWrench w = c.calcWrench(m, z.data());
       c.calcRates(m, w, z.data(), zdot.data());
       for (std::size_t j = 0; j < z.size(); ++j) z[j] += zdot[j];
       const ContactWrench after = c.calcWrench(Level(d), z.data());
-      check(d, after.f_W.z() / area);
+      check(d, after.f_G.z() / area);
     }
   };
   const double k = g.stiffness, n = g.exponent, ku = g.unloading_stiffness;
@@ -257,7 +257,7 @@ TEST(TrackContact, PlasticSoilReloadsOnTheElasticLine) {
   step_to(d1, d1 - leg, steps, [&](double d, double p) {
     EXPECT_NEAR(p, std::max(0.0, p1 - ku * (d1 - d)), tol) << "unloading at " << d;
   });
-  EXPECT_EQ(c.calcWrench(Level(d1 - 2 * p1 / ku), z.data()).f_W.z(), 0.0);
+  EXPECT_EQ(c.calcWrench(Level(d1 - 2 * p1 / ku), z.data()).f_G.z(), 0.0);
   // Reloading up to d1 on the same line, then Bekker again.
   step_to(d1 - leg, d1, steps, [&](double d, double p) {
     EXPECT_NEAR(p, std::max(0.0, p1 - ku * (d1 - d)), tol) << "reloading at " << d;
@@ -299,12 +299,12 @@ TEST(TrackContact, PlasticRutWithAKinkMatchesAFineSumOfTheExactRut) {
   // The track now: slope 0.003 along x, 10 um above the rut's bottom at the kink, rolled a bit.
   const double pitch = std::asin(0.003), roll = 5e-4;
   UndercarriageMotion m;
-  m.R_WU = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  m.R_GU = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                .toRotationMatrix();
-  m.p_WUo.z() = -(dk - 1e-5) - m.R_WU(2, 0) * xk;  // d(x_k, 0) = dk - 10 um
+  m.p_GUo.z() = -(dk - 1e-5) - m.R_GU(2, 0) * xk;  // d(x_k, 0) = dk - 10 um
   const auto sinkage = [&](double x, double y) {
-    return -(m.p_WUo.z() + m.R_WU(2, 0) * x + m.R_WU(2, 1) * y);
+    return -(m.p_GUo.z() + m.R_GU(2, 0) * x + m.R_GU(2, 1) * y);
   };
   const auto chord = [&](double x) {
     const int i = std::clamp(static_cast<int>(std::floor((x + 0.1) / 0.025)), 0, nodes - 2);

@@ -57,7 +57,7 @@ TEST(EstimatorsVsTruth, AtRestEveryEstimatorIsTheCogAndTheCogIsTheTruthsMassCent
       mass += sys.kinematics().masses()[i];
     }
     com /= mass;
-    // Body-fixed x-y-z angles: R_WU = Rx(roll) Ry(pitch) Rz(yaw).
+    // Body-fixed x-y-z angles: R_GU = Rx(roll) Ry(pitch) Rz(yaw).
     const Eigen::Matrix3d r_wu =
         (Eigen::AngleAxisd(last.roll, Eigen::Vector3d::UnitX()) *
          Eigen::AngleAxisd(last.pitch, Eigen::Vector3d::UnitY()) *
