@@ -239,8 +239,8 @@ LiftChartGrid DefaultLiftChartGrid(const LiftChartCalculator& calc) {
   return kept;
 }
 
-LiftChart ComputeLiftChart(const ExcavatorModel& model, const LiftChartGrid& grid,
-                           const LiftChartOptions& options) {
+LiftChart CalcLiftChart(const ExcavatorModel& model, const LiftChartGrid& grid,
+                        const LiftChartOptions& options) {
   LiftChart chart;
   chart.model_name = model.name;
   chart.options = options;

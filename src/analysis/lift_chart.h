@@ -111,7 +111,7 @@ struct LiftChart {
   // [direction][height index][radius index]
   std::vector<std::vector<LiftPointResult>> points[2];
 };
-LiftChart ComputeLiftChart(const ExcavatorModel& model, const LiftChartGrid& grid,
-                           const LiftChartOptions& options);
+LiftChart CalcLiftChart(const ExcavatorModel& model, const LiftChartGrid& grid,
+                        const LiftChartOptions& options);
 
 }  // namespace tiplab

@@ -11,7 +11,7 @@
 namespace tiplab {
 namespace {
 
-// R_WU = Rz(yaw) Ry(pitch) Rx(roll) (truth_record.h).
+// R_GU = Rz(yaw) Ry(pitch) Rx(roll): U relative to the ground plane G (truth_record.h).
 Eigen::Matrix3d AttitudeOf(const TruthRecord& r) {
   return (Eigen::AngleAxisd(r.yaw, Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(r.pitch, Eigen::Vector3d::UnitY()) *
@@ -26,23 +26,23 @@ struct EdgeState {
   double moment = 0, tilt = 0, sinkage = 0;
 };
 EdgeState AboutTippingLine(const TruthRecord& r, const ExcavatorSystem& sys, LiftDirection dir) {
-  const Eigen::Matrix3d r_wu = AttitudeOf(r);
+  const Eigen::Matrix3d R_GU = AttitudeOf(r);
   const bool front = dir == LiftDirection::kFront;
   // The outward axis of U, a point of the edge line (on the track bottoms) and the line's
   // direction chosen so that a positive moment about it lowers the outward side.
   const Eigen::Vector3d out_U = front ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const SupportRectangle support = SupportOf(sys.model());
   const double reach = front ? support.half_length : support.half_width;
-  const Eigen::Vector3d p_e = r.p_GUo + r_wu * (reach * out_U);
-  const Eigen::Vector3d e = front ? r_wu.col(1) : Eigen::Vector3d(-r_wu.col(0));
-  const SimTK::Vec3 g_s = sys.gravity();
-  const Eigen::Vector3d g(g_s[0], g_s[1], g_s[2]);
+  const Eigen::Vector3d p_e = r.p_GUo + R_GU * (reach * out_U);
+  const Eigen::Vector3d e = front ? R_GU.col(1) : Eigen::Vector3d(-R_GU.col(0));
+  const SimTK::Vec3 gravity_G = sys.gravity();
+  const Eigen::Vector3d g_G(gravity_G[0], gravity_G[1], gravity_G[2]);
   EdgeState s;
   for (int i = 0; i < kNumBodies; ++i) {
-    s.moment += e.dot((r.com_G[i] - p_e).cross(sys.kinematics().masses()[i] * g));
+    s.moment += e.dot((r.com_G[i] - p_e).cross(sys.kinematics().masses()[i] * g_G));
   }
   s.moment += e.dot(r.external_moment_G - p_e.cross(r.external_force_G));
-  s.tilt = -std::asin((r_wu * out_U).z());
+  s.tilt = -std::asin((R_GU * out_U).z());
   s.sinkage = -p_e.z();
   return s;
 }

@@ -24,19 +24,19 @@ MachinePose CalcMachinePose(const ExcavatorKinematics& kin, const Eigen::Vector3
         fmt::format("pose at q = ({}, {}, {}) rad: {}", q[0], q[1], q[2], linked.reason));
   }
   const MechanismPins& p = m.pins;
-  const Eigen::Vector3d o_S(m.swing.axis_x, 0, m.swing.bearing_height);
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(swing, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const auto in_u = [&](const Eigen::Vector2d& x) {
-    return Eigen::Vector3d(o_S + r * Eigen::Vector3d(x.x(), m.mechanism_y, x.y()));
+  const Eigen::Vector3d p_UoSo_U(m.swing.axis_x, 0, m.swing.bearing_height);
+  const Eigen::Matrix3d R_US = Eigen::AngleAxisd(swing, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto to_U = [&](const Eigen::Vector2d& x) {
+    return Eigen::Vector3d(p_UoSo_U + R_US * Eigen::Vector3d(x.x(), m.mechanism_y, x.y()));
   };
   const auto on = [&](Link link, const PlanePoint& ref) {
-    return in_u(kin.pointOnLink(link, ref, linked.value));
+    return to_U(kin.pointOnLink(link, ref, linked.value));
   };
   MachinePose out;
   out.p_U[0] = Eigen::Vector3d(m.swing.axis_x, 0, 0);
-  out.p_U[1] = o_S;
-  out.p_U[2] = in_u(p.boom_foot);
-  out.p_U[3] = in_u(p.boom_cylinder_base);
+  out.p_U[1] = p_UoSo_U;
+  out.p_U[2] = to_U(p.boom_foot);
+  out.p_U[3] = to_U(p.boom_cylinder_base);
   out.p_U[4] = on(Link::kBoom, p.boom_cylinder_rod);
   out.p_U[5] = on(Link::kBoom, p.arm_cylinder_base);
   out.p_U[6] = on(Link::kBoom, p.arm_pivot);

@@ -136,7 +136,7 @@ Action AddLiftChartCommand(CLI::App& app) {
           "--out {}: the folder holds files of another command; choose a new folder", o->out));
     }
     fs::create_directories(o->out);
-    const LiftChart chart = ComputeLiftChart(model, grid, opts);
+    const LiftChart chart = CalcLiftChart(model, grid, opts);
     const std::string model_text = ReadWholeFile(o->model);
     WriteFileAtomically(o->out + "/model.yaml", model_text);
     WriteFileAtomically(o->out + "/liftchart.csv", LiftChartCsv(chart));
@@ -170,7 +170,7 @@ Action AddLiftChartCommand(CLI::App& app) {
       LiftVerificationOptions vo;
       vo.duration = o->verify_duration;
       std::vector<LiftVerification> checks;
-      for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(model, grid, [] {
+      for (const LiftCheckPoint& p : ChooseVerificationPoints(CalcLiftChart(model, grid, [] {
              LiftChartOptions b;
              b.with_bucket = true;
              return b;

@@ -153,7 +153,7 @@ TEST(LiftChart, PointsOutOfReachAreReportedNotExtrapolated) {
   LiftChartGrid grid;
   grid.radii = {2.0 * calc.maxRadius()};
   grid.heights = {0.1};
-  const LiftChart chart = ComputeLiftChart(m, grid, LiftChartOptions{});
+  const LiftChart chart = CalcLiftChart(m, grid, LiftChartOptions{});
   EXPECT_NE(LiftChartMarkdown(chart).find("| - |"), std::string::npos);
   EXPECT_NE(LiftChartCsv(chart).find("front,"), std::string::npos);
 }
