@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 // experiment.json's experiment_file is absolute or relative to the repository it was run in:
 // tried as given (from the current folder), then under this tiplab's source folder.
-std::string FindExperimentFile(const std::string& dir, const std::string& recorded) {
+std::string LocateExperimentFile(const std::string& dir, const std::string& recorded) {
   if (fs::exists(recorded)) return recorded;
   const fs::path in_source = fs::path(SourceDir()) / recorded;
   if (fs::path(recorded).is_relative() && fs::exists(in_source)) return in_source.string();
@@ -45,7 +45,7 @@ ReplayedCase ReplayCase(const std::string& dir, long index) {
     throw InputError(fmt::format("{}: experiment_file and hash must be strings", id_file));
   }
   ReplayedCase r;
-  r.spec = LoadExperiment(FindExperimentFile(dir, id["experiment_file"].get<std::string>()));
+  r.spec = LoadExperiment(LocateExperimentFile(dir, id["experiment_file"].get<std::string>()));
   if (ExperimentHash(r.spec) != id["hash"].get<std::string>()) {
     throw InputError(fmt::format(
         "{}: the experiment file {} changed since the run (hash {} now, {} then): its cases "
