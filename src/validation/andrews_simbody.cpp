@@ -52,8 +52,8 @@ AndrewsTrajectory RunAndrewsSimbody(const AndrewsParameters& p, const SimbodyRun
   for (double t : out.time) {
     // stepTo also returns at the start of a continuous interval (right after initialize).
     while (integ->getTime() < t) integ->stepTo(t);
-    out.q.push_back(model.GetQ(integ->getState()));
-    out.v.push_back(model.GetU(integ->getState()));
+    out.q.push_back(model.getQ(integ->getState()));
+    out.v.push_back(model.getU(integ->getState()));
   }
   timer.Stop(out);
   out.steps = integ->getNumStepsTaken();

@@ -21,8 +21,8 @@ AndrewsTrajectory RunAndrewsSimbodyWithCvode(const AndrewsParameters& p,
   SimbodyCvode solver(model.system, initial, opt);
   for (double t : out.time) {
     const SimTK::State& report = solver.AdvanceTo(t);
-    out.q.push_back(model.GetQ(report));
-    out.v.push_back(model.GetU(report));
+    out.q.push_back(model.getQ(report));
+    out.v.push_back(model.getU(report));
   }
   timer.Stop(out);
   const sundials::SolverStats s = solver.stats();

@@ -63,13 +63,13 @@ SimTK::State AndrewsSimbodyModel::MakeInitialState() {
   return state;
 }
 
-Angles AndrewsSimbodyModel::GetQ(const SimTK::State& s) const {
+Angles AndrewsSimbodyModel::getQ(const SimTK::State& s) const {
   Angles q{};
   for (int i = 0; i < 7; ++i) q[i] = body[i].getOneQ(s, 0);
   return q;
 }
 
-Angles AndrewsSimbodyModel::GetU(const SimTK::State& s) const {
+Angles AndrewsSimbodyModel::getU(const SimTK::State& s) const {
   Angles u{};
   for (int i = 0; i < 7; ++i) u[i] = body[i].getOneU(s, 0);
   return u;

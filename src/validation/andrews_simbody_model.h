@@ -22,8 +22,8 @@ struct AndrewsSimbodyModel {
   explicit AndrewsSimbodyModel(const AndrewsParameters& p);
   // The published initial state, assembled (projected onto the constraints) to 1e-14.
   SimTK::State MakeInitialState();
-  Angles GetQ(const SimTK::State& s) const;  // rad
-  Angles GetU(const SimTK::State& s) const;  // rad/s
+  Angles getQ(const SimTK::State& s) const;  // rad
+  Angles getU(const SimTK::State& s) const;  // rad/s
 };
 
 }  // namespace tiplab::validation::detail
