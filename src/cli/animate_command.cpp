@@ -30,7 +30,7 @@ struct Inputs {
 };
 
 // A `simulate` folder (truth.csv) or a `run` folder with --case (cases/, truth/, series/).
-Inputs FindInputs(const std::string& dir, int case_id) {
+Inputs LocateInputs(const std::string& dir, int case_id) {
   Inputs in;
   in.model = dir + "/model.yaml";
   if (!fs::exists(in.model))
@@ -94,7 +94,7 @@ Action AddAnimateCommand(CLI::App& app) {
     if (ext == ".png" && o->frames.empty()) {
       throw InputError("--out FILE.png writes frames only: give --frames T...");
     }
-    const Inputs in = FindInputs(o->dir, o->case_id);
+    const Inputs in = LocateInputs(o->dir, o->case_id);
     const ExcavatorModel model = LoadModel(in.model);
     const ExcavatorKinematics kin(model);
     const CsvTable truth = CsvTable::Read(in.truth, true);
