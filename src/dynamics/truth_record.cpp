@@ -18,27 +18,28 @@ namespace {
 Eigen::Vector3d ToEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 // Attitude as the IMU convention of src/estimation/sensor_sample.h, R = Rz(yaw) Ry(pitch)
-// Rx(roll) (body-fixed z-y-x), and the angle rates from the body-frame angular velocity w_B:
+// Rx(roll) (body-fixed z-y-x) of a body B in a frame F (R_FB), and the angle rates from B's
+// angular velocity in F expressed in B, w_FB_B = (p, q, r):
 //   roll'  = p + (q sin(roll) + r cos(roll)) tan(pitch)
 //   pitch' = q cos(roll) - r sin(roll)
 //   yaw'   = (q sin(roll) + r cos(roll)) / cos(pitch)
 struct Attitude {
   double roll, pitch, yaw, roll_rate, pitch_rate, yaw_rate;
 };
-Attitude AttitudeOf(const SimTK::Rotation& r_wb, const Vec3& w_GB_B) {
-  const Vec3 a = r_wb.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence,
+Attitude AttitudeOf(const SimTK::Rotation& R_FB, const Vec3& w_FB_B) {
+  const Vec3 a = R_FB.convertThreeAxesRotationToThreeAngles(SimTK::BodyRotationSequence,
                                                             SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
   Attitude out{a[2], a[1], a[0], 0, 0, 0};
   const double sr = std::sin(out.roll), cr = std::cos(out.roll);
-  const double qr = w_GB_B[1] * sr + w_GB_B[2] * cr;
-  out.roll_rate = w_GB_B[0] + qr * std::tan(out.pitch);
-  out.pitch_rate = w_GB_B[1] * cr - w_GB_B[2] * sr;
+  const double qr = w_FB_B[1] * sr + w_FB_B[2] * cr;
+  out.roll_rate = w_FB_B[0] + qr * std::tan(out.pitch);
+  out.pitch_rate = w_FB_B[1] * cr - w_FB_B[2] * sr;
   out.yaw_rate = qr / std::cos(out.pitch);
   return out;
 }
 
-// The point on the plane z = 0 where the tangential moment of a wrench (force F, moment M about
-// W's origin) vanishes: P = (-M_y / F_z, M_x / F_z).
+// The point on the plane z_G = 0 where the tangential moment of a wrench (force F, moment M about
+// Go) vanishes: P = (-M_y / F_z, M_x / F_z).
 Eigen::Vector2d PlanePoint0(const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
   return Eigen::Vector2d(-m.y() / f.z(), m.x() / f.z());
 }
@@ -78,7 +79,7 @@ SupportEdge EdgeLoadOf(const std::vector<ReadoutPoint>& points, const std::vecto
 
 struct BodyMass {
   double m;
-  Eigen::Vector3d com_G;  // p_GoBcm_G [m]
+  Eigen::Vector3d com_G;  // mass centre from Go, in G [m]
   Eigen::Matrix3d I_G;    // central inertia expressed in G [kg m^2]
 };
 
@@ -138,9 +139,9 @@ ImuTruth MeasureImu(const ExcavatorSystem& sys, const SimTK::MobilizedBody& b,
                     const SimTK::State& s) {
   const SimTK::Rotation& R_GB = b.getBodyRotation(s);
   const Vec3 w_GB_B = ~R_GB * b.getBodyAngularVelocity(s);
-  const Vec3 a_GBcm = b.findStationAccelerationInGround(s, b.getBodyMassCenterStation(s));
+  const Vec3 com_acc_G = b.findStationAccelerationInGround(s, b.getBodyMassCenterStation(s));
   ImuTruth out;
-  out.specific_force = ToEigen(~R_GB * (a_GBcm - sys.gravity()));
+  out.specific_force = ToEigen(~R_GB * (com_acc_G - sys.gravity()));
   out.angular_rate = ToEigen(w_GB_B);
   const Attitude att = AttitudeOf(sys.planeInWorld() * R_GB, w_GB_B);
   out.roll = att.roll, out.pitch = att.pitch;
@@ -210,29 +211,29 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   for (int i = 0; i < kNumBodies; ++i) {
     const SimTK::MobilizedBody& b = sys.body(static_cast<BodyIndex>(i));
     const SimTK::MassProperties& mp = b.getBodyMassProperties(s);
-    const Vec3 c = b.findMassCenterLocationInGround(s);
-    const Vec3 v = b.findStationVelocityInGround(s, mp.getMassCenter());
-    const Vec3 a = b.findStationAccelerationInGround(s, mp.getMassCenter());
-    const Vec3 w = b.getBodyAngularVelocity(s);
-    const Vec3 al = b.getBodyAngularAcceleration(s);
+    const Vec3 com_G = b.findMassCenterLocationInGround(s);
+    const Vec3 com_vel_G = b.findStationVelocityInGround(s, mp.getMassCenter());
+    const Vec3 com_acc_G = b.findStationAccelerationInGround(s, mp.getMassCenter());
+    const Vec3 w_GB = b.getBodyAngularVelocity(s);
+    const Vec3 alpha_GB = b.getBodyAngularAcceleration(s);
     // Central inertia expressed in G.
-    const SimTK::Inertia I_B = mp.calcCentralInertia();
-    const SimTK::Inertia I_G = I_B.reexpress(~b.getBodyRotation(s));
-    const Vec3 h_dot = I_G * al + w % (I_G * w);
-    const Vec3 lin = mp.getMass() * (a - g);
+    const SimTK::Inertia I_Bcm_B = mp.calcCentralInertia();
+    const SimTK::Inertia I_G = I_Bcm_B.reexpress(~b.getBodyRotation(s));
+    const Vec3 h_dot = I_G * alpha_GB + w_GB % (I_G * w_GB);
+    const Vec3 lin = mp.getMass() * (com_acc_G - g);
     dyn_f += ToEigen(lin);
-    dyn_m += ToEigen(c % lin + h_dot);
+    dyn_m += ToEigen(com_G % lin + h_dot);
     mg += ToEigen(mp.getMass() * g);
-    ma += ToEigen(mp.getMass() * a);
-    r.com_G[i] = ToEigen(c);
-    r.com_vel_G[i] = ToEigen(v);
-    r.com_acc_G[i] = ToEigen(a);
+    ma += ToEigen(mp.getMass() * com_acc_G);
+    r.com_G[i] = ToEigen(com_G);
+    r.com_vel_G[i] = ToEigen(com_vel_G);
+    r.com_acc_G[i] = ToEigen(com_acc_G);
     const SimTK::Mat33 I_G33 = I_G.toMat33();
-    Eigen::Matrix3d i_e;
+    Eigen::Matrix3d I_G_eigen;
     for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) i_e(row, col) = I_G33(row, col);
+      for (int col = 0; col < 3; ++col) I_G_eigen(row, col) = I_G33(row, col);
     }
-    masses.push_back(BodyMass{mp.getMass(), ToEigen(c), i_e});
+    masses.push_back(BodyMass{mp.getMass(), ToEigen(com_G), I_G_eigen});
   }
   // External loads (dynamics/point_load.h) push on the bodies besides gravity and the ground:
   // the ground supplies the dynamics' wrench less theirs.
