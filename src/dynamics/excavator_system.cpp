@@ -28,10 +28,10 @@ const Rotation& PlaneRotation() {
 
 Vec3 ToVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
-// Mass properties in a body frame whose origin is `origin_S` and whose axes are those of S at
+// Mass properties in a body frame B whose origin is p_SoBo_S and whose axes are those of S at
 // the reference pose.
-SimTK::MassProperties MassPropertiesAt(const Inertial& b, const Vec3& origin_S) {
-  const Vec3 com_B = ToVec3(b.com) - origin_S;
+SimTK::MassProperties MassPropertiesAt(const Inertial& b, const Vec3& p_SoBo_S) {
+  const Vec3 com_B = ToVec3(b.com) - p_SoBo_S;
   SimTK::Mat33 m;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m(i, j) = b.inertia_com(i, j);
@@ -202,11 +202,11 @@ void ExcavatorSystem::buildBodies() {
     s = MobilizedBody::Pin(u, Transform(p_UoSo_U), s_body, Transform());
   }
 
-  const auto pin = [&](MobilizedBody& parent, const Vec3& parent_origin_S,
+  const auto pin = [&](MobilizedBody& parent, const Vec3& p_SoPo_S,
                        const PlanePoint& joint, const Inertial& inertial) {
-    const Vec3 j = s3(joint);
-    SimTK::Body::Rigid body(MassPropertiesAt(inertial, j));
-    return MobilizedBody::Pin(parent, Transform(PlaneRotation(), j - parent_origin_S), body,
+    const Vec3 p_SoJ_S = s3(joint);
+    SimTK::Body::Rigid body(MassPropertiesAt(inertial, p_SoJ_S));
+    return MobilizedBody::Pin(parent, Transform(PlaneRotation(), p_SoJ_S - p_SoPo_S), body,
                               Transform(PlaneRotation(), Vec3(0)));
   };
   MobilizedBody::Pin boom = pin(s, Vec3(0), p.boom_foot, model_.boom);
