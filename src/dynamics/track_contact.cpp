@@ -103,16 +103,16 @@ TrackContact::TrackContact(const Undercarriage& uc, const GroundParams& g,
 }
 
 void TrackContact::sinkageFields(const UndercarriageMotion& m, Affine* d, Affine* dr) const {
-  // A point (x, y) of U's track plane is at r = R (x, y, 0) from U's origin; d = -z_G and
+  // A point (x, y) of U's track plane is at r = R_GU (x, y, 0) from U's origin; d = -z_G and
   // d' = -(v_o + w x r)_z, with (w x r)_z = w_x r_y - w_y r_x.
-  const Eigen::Matrix3d& r = m.R_GU;
+  const Eigen::Matrix3d& R_GU = m.R_GU;
   d->c0 = -m.p_GUo.z();
-  d->cx = -r(2, 0);
-  d->cy = -r(2, 1);
-  const Eigen::Vector3d& w = m.w_GU;
+  d->cx = -R_GU(2, 0);
+  d->cy = -R_GU(2, 1);
+  const Eigen::Vector3d& w_GU = m.w_GU;
   dr->c0 = -m.v_GUo.z();
-  dr->cx = -w.x() * r(1, 0) + w.y() * r(0, 0);
-  dr->cy = -w.x() * r(1, 1) + w.y() * r(0, 1);
+  dr->cx = -w_GU.x() * R_GU(1, 0) + w_GU.y() * R_GU(0, 0);
+  dr->cy = -w_GU.x() * R_GU(1, 1) + w_GU.y() * R_GU(0, 1);
 }
 
 // The memory d_max(x) along a track's centre line is the largest of the affine sinkage profiles
@@ -281,17 +281,17 @@ ContactWrench TrackContact::calcWrench(const UndercarriageMotion& m, const doubl
     t.loaded_area = mo.p > 0 ? mo.area : 0.0;
     t.x_min = mo.p > 0 ? mo.x_min : 0.0;
     t.x_max = mo.p > 0 ? mo.x_max : 0.0;
-    // The normal load and the friction act at U's point under the track's centre of pressure.
-    const Eigen::Vector3d r = m.R_GU * Eigen::Vector3d(t.cop_U.x(), t.cop_U.y(), 0.0);
-    const Eigen::Vector3d v = m.v_GUo + m.w_GU.cross(r);
-    t.slip_G = v.head<2>();
+    // The normal load and the friction act at U's point C under the track's centre of pressure.
+    const Eigen::Vector3d p_UoC_G = m.R_GU * Eigen::Vector3d(t.cop_U.x(), t.cop_U.y(), 0.0);
+    const Eigen::Vector3d v_GC = m.v_GUo + m.w_GU.cross(p_UoC_G);
+    t.slip_G = v_GC.head<2>();
     if (sw_.friction) {
       const double cap = friction_.capacity(t.normal, t.loaded_area);
       t.friction_G = friction_.force(cap, t.slip_G, bristle ? bristle + 2 * k : nullptr);
     }
     const Eigen::Vector3d f(t.friction_G.x(), t.friction_G.y(), t.normal);
     w.f_G += f;
-    w.m_Uo_G += r.cross(f);
+    w.m_Uo_G += p_UoC_G.cross(f);
   }
   return w;
 }
