@@ -64,12 +64,12 @@ TipLoads CalcTipLoads(const ExcavatorSystem& sys, const SimTK::State& s) {
     out.payload_mass += sh.mass;
   }
   const ExcavatorModel& m = sys.model();
-  const Vec3 tip = sys.stationOnBody(
+  const Vec3 p_KoD2_K = sys.stationOnBody(
       BodyIndex::kBucket, Eigen::Vector3d(m.pins.bucket_tip.x(), m.mechanism_y, m.pins.bucket_tip.y()));
-  const Vec3 p = bucket.findStationLocationInGround(s, tip);
-  const Vec3 v = bucket.findStationVelocityInGround(s, tip);
-  out.tip_G = ToEigen(p);
-  out.penetration = -p[2];
+  const Vec3 p_GD2 = bucket.findStationLocationInGround(s, p_KoD2_K);
+  const Vec3 v_GD2 = bucket.findStationVelocityInGround(s, p_KoD2_K);
+  out.tip_G = ToEigen(p_GD2);
+  out.penetration = -p_GD2[2];
   if (loads.tip_force) {
     Eigen::Vector3d f = loads.tip_force->at(t);
     if (loads.tip_force->frame == TipForceSeries::Frame::kUpper) {
@@ -77,9 +77,9 @@ TipLoads CalcTipLoads(const ExcavatorSystem& sys, const SimTK::State& s) {
     }
     out.prescribed_G = f;
   }
-  if (loads.digging) out.digging_G = loads.digging->force(out.penetration, ToEigen(v));
+  if (loads.digging) out.digging_G = loads.digging->force(out.penetration, ToEigen(v_GD2));
   if (loads.bucket_ground) {
-    out.contact_G = loads.bucket_ground->force(out.penetration, -v[2], ToEigen(v),
+    out.contact_G = loads.bucket_ground->force(out.penetration, -v_GD2[2], ToEigen(v_GD2),
                                                sys.contactSwitches(), &out.contact_normal);
   }
   return out;
