@@ -47,7 +47,7 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
   ZmpSums base = ZmpMomentSums(mk.masses(), motion, g_U);
   for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
-  const Eigen::Vector3d com = mk.centreOfMass();
+  const Eigen::Vector3d com_U = mk.centreOfMass();
 
   // F_diff = (mx / fz, my / fz) - CoG at the 8 corners of the acceleration box.
   ScopeBox box;
@@ -59,7 +59,8 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
       corner += sens[k].scaled(((mask >> k) & 1 ? 1.0 : -1.0) * max_accel[k]);
     }
     if (!(corner.fz > 0)) return ScopeBox{};
-    const Eigen::Vector2d f_diff(corner.mx / corner.fz - com.x(), corner.my / corner.fz - com.y());
+    const Eigen::Vector2d f_diff(corner.mx / corner.fz - com_U.x(),
+                                 corner.my / corner.fz - com_U.y());
     box.lo = box.lo.cwiseMin(f_diff);
     box.hi = box.hi.cwiseMax(f_diff);
   }

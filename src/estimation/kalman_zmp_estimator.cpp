@@ -125,13 +125,13 @@ Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   }
   const auto s = kin_.jointsFromCylinders(c);
   if (!s.ok()) return invalid(sample.time);
-  const Eigen::Vector3d g = has_attitude ? GravityInU(imu.pitch, imu.roll)
-                                         : Eigen::Vector3d(0, 0, -kStandardGravity);
+  const Eigen::Vector3d g_U = has_attitude ? GravityInU(imu.pitch, imu.roll)
+                                           : Eigen::Vector3d(0, 0, -kStandardGravity);
   mk_.setPosture(s.value, sw.angle);
   MassMotion mm;
   mk_.motion(s.value, sw.rate, sw.accel, kp.rotational_inertia, &mm);
   if (has_attitude && kp.base_rocking) addBaseRocking(imu, &mm);
-  const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
+  const ZmpResult z = PointMassZmp(mk_.masses(), mm, g_U);
   if (!z.ok) return invalid(sample.time);
   last_point_ = z.zmp;
   return finish(sample.time, z.zmp, z.force, z.com.z());

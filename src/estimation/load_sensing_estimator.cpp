@@ -84,7 +84,7 @@ Estimate LoadSensingEstimator::update(const SensorSample& sample) {
     s.rocker_d = s.rocker_dd = s.link_d = s.link_dd = 0;
     sw.rate = sw.accel = 0;
   }
-  const Eigen::Vector3d g(0, 0, -kStandardGravity);
+  const Eigen::Vector3d g_U(0, 0, -kStandardGravity);
   mk_.setPosture(s, sw.angle);
   MassMotion mm;
   mk_.motion(s, sw.rate, sw.accel, params_.rotational_inertia, &mm);
@@ -94,7 +94,7 @@ Estimate LoadSensingEstimator::update(const SensorSample& sample) {
                                           area_cap_[k], area_rod_[k], friction_[k], c.rate[k]);
   }
   const Eigen::Vector3d q_ext =
-      load_.modelGeneralizedForces(mk_, s, mm, g, params_.rotational_inertia) -
+      load_.modelGeneralizedForces(mk_, s, mm, g_U, params_.rotational_inertia) -
       load_.cylinderGeneralizedForces(s, force);
   PlanarWrench w;
   if (!load_.solve(s, q_ext, l.load, l.min_sine, &w)) return invalid(sample.time);
@@ -102,13 +102,13 @@ Estimate LoadSensingEstimator::update(const SensorSample& sample) {
   load_.pivots(s, piv);
   w = filtered(w, piv[2]);
   started_ = true;
-  ZmpSums sums = ZmpMomentSums(mk_.masses(), mm, g);
+  ZmpSums sums = ZmpMomentSums(mk_.masses(), mm, g_U);
   const WrenchInU ext = ExternalWrenchInU(kin_.model(), w, sw.angle);
   sums += ext.sums;
   if (!(sums.fz > 0)) return invalid(sample.time);  // the load would lift the machine
   wrench_ = w;
   Eigen::Vector3d f_r = ext.force;
-  for (int i = 0; i < kNumBodies; ++i) f_r += mk_.masses()[i] * (g - mm.bodies[i].com_acc);
+  for (int i = 0; i < kNumBodies; ++i) f_r += mk_.masses()[i] * (g_U - mm.bodies[i].com_acc);
   return finish(sample.time, Eigen::Vector2d(sums.mx / sums.fz, sums.my / sums.fz), f_r,
                 mk_.centreOfMass().z());
 }

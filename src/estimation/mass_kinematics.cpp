@@ -67,8 +67,8 @@ void MassKinematics::setPosture(const MechanismState& s, double swing_angle) {
   p_SoXcm_U_[0].setZero();
   p_SoXcm_U_[1] = rot_z(upper_com_);
   for (int i = 0; i < kNumLinks; ++i) {
-    const Eigen::Vector2d com = o[i] + r_com_[i];
-    p_SoXcm_U_[BodySlot(Link(i))] = rot_z(Eigen::Vector3d(com.x(), com_y_[i], com.y()));
+    const Eigen::Vector2d com_S = o[i] + r_com_[i];
+    p_SoXcm_U_[BodySlot(Link(i))] = rot_z(Eigen::Vector3d(com_S.x(), com_y_[i], com_S.y()));
   }
   for (int i = 1; i < kNumBodies; ++i) com_U_[i] = swing_origin_ + p_SoXcm_U_[i];
 }

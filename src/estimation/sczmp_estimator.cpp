@@ -37,17 +37,17 @@ Estimate SczmpEstimator::update(const SensorSample& sample) {
   SwingState sw;
   const bool kinematic = params_.scope_mode == ScopeMode::kKinematic;
   if (!motion_.update(sample, &s, &c, &sw, kinematic ? &d1 : nullptr)) return invalid(sample.time);
-  const Eigen::Vector3d g(0, 0, -kStandardGravity);
+  const Eigen::Vector3d g_U(0, 0, -kStandardGravity);
   mk_.setPosture(s, sw.angle);
   MassMotion mm;
   mk_.motion(s, sw.rate, sw.accel, params_.rotational_inertia, &mm);
-  const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
+  const ZmpResult z = PointMassZmp(mk_.masses(), mm, g_U);
   if (!z.ok) return invalid(sample.time);
   switch (params_.scope_mode) {
     case ScopeMode::kNone: scope_ = ScopeBox{}; break;
     case ScopeMode::kFixed: scope_ = FixedErrorScope(params_.scope_fixed); break;
     case ScopeMode::kKinematic:
-      scope_ = KinematicErrorScope(mk_, s, mm, c, d1, max_accel_, params_.rotational_inertia, g);
+      scope_ = KinematicErrorScope(mk_, s, mm, c, d1, max_accel_, params_.rotational_inertia, g_U);
       break;
   }
   const Eigen::Vector2d p = compensator_.step(z.com.head<2>(), z.zmp, scope_);
