@@ -22,7 +22,7 @@ class CylinderForceElement final : public SimTK::Force::Custom::Implementation {
                        const SimTK::GeneralForceSubsystem& forces,
                        std::array<CylinderPins, kNumCylinders> pins);
 
-  // Length [m] and rate [m/s] of cylinder i, with the unit vector from base to rod pin in W.
+  // Length [m] and rate [m/s] of cylinder i, with the unit vector from base to rod pin in G.
   void calcGeometry(const SimTK::State& s, int i, double* length, double* rate,
                     SimTK::Vec3* unit) const;
   // Fills length, rate (pin to pin), force and the drive's own readings of cylinder i.

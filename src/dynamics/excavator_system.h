@@ -61,7 +61,7 @@ class ExcavatorSystem {
   // A point given in S coordinates at the reference pose, as a station of the body's frame.
   SimTK::Vec3 stationOnBody(BodyIndex b, const Eigen::Vector3d& p_S) const;
 
-  // U's pose and velocity in W (what the track contact needs).
+  // U's pose and velocity in G (what the track contact needs).
   UndercarriageMotion undercarriageMotion(const SimTK::State& s) const;
   // The contact's continuous states (soil memory, bristles); nullptr when it has none.
   const double* contactStates(const SimTK::State& s) const;

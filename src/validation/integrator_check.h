@@ -18,7 +18,7 @@ Scenario PaperTable3Scenario(const ExcavatorModel& model, DriveMode drive,
                              IntegratorMethod method, double accuracy, double duration,
                              double settle_time = 0.2, double output_rate = 200);
 
-// Largest |CoP_a - CoP_b| (2-D, in W) over the records both runs have [m]; the runs share
+// Largest |CoP_a - CoP_b| (2-D, in G) over the records both runs have [m]; the runs share
 // output times. Infinity when either has no records.
 double MaxCopDifference(const std::vector<TruthRecord>& a, const std::vector<TruthRecord>& b);
 
