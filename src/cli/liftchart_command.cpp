@@ -65,7 +65,7 @@ ExcavatorModel WithGround(const std::string& model_file, const std::string& grou
     g["stiffness"] = k;
     g["exponent"] = 1.0;
     g["damping"] = 20.0;
-  } else if (FindSoil(ground) != nullptr) {
+  } else if (LookUpSoil(ground) != nullptr) {
     g["type"] = "soil";
     g["name"] = ground;
     g["damping"] = 20.0;
@@ -136,7 +136,7 @@ Action AddLiftChartCommand(CLI::App& app) {
           "--out {}: the folder holds files of another command; choose a new folder", o->out));
     }
     fs::create_directories(o->out);
-    const LiftChart chart = ComputeLiftChart(model, grid, opts);
+    const LiftChart chart = CalcLiftChart(model, grid, opts);
     const std::string model_text = ReadWholeFile(o->model);
     WriteFileAtomically(o->out + "/model.yaml", model_text);
     WriteFileAtomically(o->out + "/liftchart.csv", LiftChartCsv(chart));
@@ -170,7 +170,7 @@ Action AddLiftChartCommand(CLI::App& app) {
       LiftVerificationOptions vo;
       vo.duration = o->verify_duration;
       std::vector<LiftVerification> checks;
-      for (const LiftCheckPoint& p : ChooseVerificationPoints(ComputeLiftChart(model, grid, [] {
+      for (const LiftCheckPoint& p : ChooseVerificationPoints(CalcLiftChart(model, grid, [] {
              LiftChartOptions b;
              b.with_bucket = true;
              return b;

@@ -55,13 +55,13 @@ class ExcavatorSystem {
   int rowsPerTrack() const { return model_.undercarriage.contact_points_along; }
   SimTK::Vec3 gravity() const { return gravity_; }  // g_G, in G (Simbody's Ground) [m/s^2]
   // R_WG: the ground plane's frame G in the gravity-aligned world W (the slope).
-  const SimTK::Rotation& planeInWorld() const { return r_wg_; }
+  const SimTK::Rotation& planeInWorld() const { return R_WG_; }
   ContactSwitches contactSwitches() const { return switches_; }
   bool swingIsLocked() const { return scenario_.swing_amplitude == 0.0; }
   // A point given in S coordinates at the reference pose, as a station of the body's frame.
   SimTK::Vec3 stationOnBody(BodyIndex b, const Eigen::Vector3d& p_S) const;
 
-  // U's pose and velocity in W (what the track contact needs).
+  // U's pose and velocity in G (what the track contact needs).
   UndercarriageMotion undercarriageMotion(const SimTK::State& s) const;
   // The contact's continuous states (soil memory, bristles); nullptr when it has none.
   const double* contactStates(const SimTK::State& s) const;
@@ -92,7 +92,7 @@ class ExcavatorSystem {
   std::unique_ptr<ExcavatorKinematics> kin_;
   MechanismState initial_joints_;
   SimTK::Vec3 gravity_;  // g_G [m/s^2]
-  SimTK::Rotation r_wg_;  // R_WG (slope)
+  SimTK::Rotation R_WG_;  // R_WG (slope)
   ContactSwitches switches_;
   std::unique_ptr<CylinderDrive> drive_;  // before system_: its force element refers to it
 

@@ -22,7 +22,7 @@ ScopeBox FixedErrorScope(double half_width) {
 }
 
 ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
-                             const MassMotion& at_s, const CylinderState& cyl,
+                             const MassMotion& motion, const CylinderState& cyl,
                              const Eigen::Vector3d& d1, const Eigen::Vector3d& max_accel,
                              bool rotational_inertia, const Eigen::Vector3d& g_U) {
   // Sensitivities S_k: the motion at rest in this posture for a unit stroke acceleration of one
@@ -45,9 +45,9 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
     sens[k] = mk.accelerationSums(u, rotational_inertia);
   }
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
-  ZmpSums base = ZmpMomentSums(mk.masses(), at_s, g_U);
+  ZmpSums base = ZmpMomentSums(mk.masses(), motion, g_U);
   for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
-  const Eigen::Vector3d com = mk.centreOfMass();
+  const Eigen::Vector3d com_U = mk.centreOfMass();
 
   // F_diff = (mx / fz, my / fz) - CoG at the 8 corners of the acceleration box.
   ScopeBox box;
@@ -59,7 +59,8 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
       corner += sens[k].scaled(((mask >> k) & 1 ? 1.0 : -1.0) * max_accel[k]);
     }
     if (!(corner.fz > 0)) return ScopeBox{};
-    const Eigen::Vector2d f_diff(corner.mx / corner.fz - com.x(), corner.my / corner.fz - com.y());
+    const Eigen::Vector2d f_diff(corner.mx / corner.fz - com_U.x(),
+                                 corner.my / corner.fz - com_U.y());
     box.lo = box.lo.cwiseMin(f_diff);
     box.hi = box.hi.cwiseMax(f_diff);
   }
@@ -74,9 +75,9 @@ ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState
   if (!s.ok()) return ScopeBox{};
   MassKinematics mk(kin);
   mk.setPosture(s.value, swing.angle);
-  MassMotion at_s;
-  mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &at_s);
-  return KinematicErrorScope(mk, s.value, at_s, cyl, StrokeToAngleRates(kin, s.value, cyl.length),
+  MassMotion motion;
+  mk.motion(s.value, swing.rate, swing.accel, rotational_inertia, &motion);
+  return KinematicErrorScope(mk, s.value, motion, cyl, StrokeToAngleRates(kin, s.value, cyl.length),
                              max_accel, rotational_inertia, g_U);
 }
 

@@ -22,7 +22,7 @@ void SetInverseDynamicsPressures(const ExcavatorKinematics& kin, const Mechanism
   const double c = std::cos(swing.angle), sn = std::sin(swing.angle);
   Eigen::Vector3d q = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumLinks; ++i) {
-    const Eigen::Vector3d& a = b[BodySlot(links[i])].a;
+    const Eigen::Vector3d& a = b[BodySlot(links[i])].com_acc;
     // In S's side plane: x_S = (cos psi, sin psi, 0) in U; gravity (0, -g).
     const Eigen::Vector2d f = kin.masses()[BodySlot(links[i])] *
                               Eigen::Vector2d(c * a.x() + sn * a.y(), a.z() + kStandardGravity);
@@ -58,7 +58,7 @@ std::vector<StreamPoint> MakeNoisyStream(const ExcavatorKinematics& kin,
     for (int k = 0; k < 3; ++k) {
       p.sample.joint_accel[k] = s.value.qdd[k] + rng.normal(0, cfg.joint_accel_sigma);
     }
-    const ZmpResult z = PointMassZmp(kin.masses(), ComputeMassMotion(kin, s.value, p.sample.swing,
+    const ZmpResult z = PointMassZmp(kin.masses(), CalcMassMotion(kin, s.value, p.sample.swing,
                                                                      true),
                                      Eigen::Vector3d(0, 0, -kStandardGravity));
     p.true_zmp = z.zmp;

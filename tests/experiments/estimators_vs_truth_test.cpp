@@ -53,16 +53,16 @@ TEST(EstimatorsVsTruth, AtRestEveryEstimatorIsTheCogAndTheCogIsTheTruthsMassCent
     Eigen::Vector3d com = Eigen::Vector3d::Zero();
     double mass = 0;
     for (int i = 0; i < kNumBodies; ++i) {
-      com += sys.kinematics().masses()[i] * last.com_p[i];
+      com += sys.kinematics().masses()[i] * last.com_G[i];
       mass += sys.kinematics().masses()[i];
     }
     com /= mass;
-    // Body-fixed x-y-z angles: R_WU = Rx(roll) Ry(pitch) Rz(yaw).
+    // Body-fixed x-y-z angles: R_GU = Rx(roll) Ry(pitch) Rz(yaw).
     const Eigen::Matrix3d r_wu =
         (Eigen::AngleAxisd(last.roll, Eigen::Vector3d::UnitX()) *
          Eigen::AngleAxisd(last.pitch, Eigen::Vector3d::UnitY()) *
          Eigen::AngleAxisd(last.yaw, Eigen::Vector3d::UnitZ())).matrix();
-    const Eigen::Vector3d com_u = r_wu.transpose() * (com - last.u_origin_W);
+    const Eigen::Vector3d com_u = r_wu.transpose() * (com - last.p_GUo);
     SensorConfig c;
     c.sample_rate = 100;
     const auto samples = SampleSensors(res.records, 100, c, 1);
