@@ -24,7 +24,8 @@ ScopeBox FixedErrorScope(double half_width) {
 ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
                              const MassMotion& at_s, const CylinderState& cyl,
                              const Eigen::Vector3d& d1, const Eigen::Vector3d& max_accel,
-                             bool rotational_inertia, const Eigen::Vector3d& g_U) {
+                             bool rotational_inertia, const Eigen::Vector3d& g_U,
+                             const ZmpSums* external) {
   // Sensitivities S_k: the motion at rest in this posture for a unit stroke acceleration of one
   // cylinder (then a = J q'' exactly). dq/dL from the cylinder triangle; the bucket cylinder
   // drives the rocker, which drives bucket and link through the four-bar's transmission.
@@ -47,7 +48,15 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
   ZmpSums base = ZmpMomentSums(mk.masses(), at_s, g_U);
   for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
-  const Eigen::Vector3d com = mk.centreOfMass();
+  Eigen::Vector2d com = mk.centreOfMass().head<2>();
+  if (external) {
+    base += *external;
+    double total_mass = 0;
+    for (double m : mk.masses()) total_mass += m;
+    const CorrectedCog cog = LoadCorrectedCog(mk.centreOfMass(), total_mass, g_U, *external);
+    if (!cog.ok) return ScopeBox{};
+    com = cog.point;
+  }
 
   // F_diff = (mx / fz, my / fz) - CoG at the 8 corners of the acceleration box.
   ScopeBox box;
@@ -65,6 +74,17 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
   }
   box.bounded = true;
   return box;
+}
+
+CorrectedCog LoadCorrectedCog(const Eigen::Vector3d& com, double mass, const Eigen::Vector3d& g_U,
+                              const ZmpSums& external) {
+  const double fz0 = -g_U.z() * mass;
+  const double fz = fz0 + external.fz;
+  CorrectedCog c;
+  if (!(fz > 0)) return c;
+  c.ok = true;
+  c.point = Eigen::Vector2d((fz0 * com.x() + external.mx) / fz, (fz0 * com.y() + external.my) / fz);
+  return c;
 }
 
 ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,

@@ -29,11 +29,26 @@ struct ScopeBox {
 // motion at_s = mk.motion(s, swing rate, swing accel) and the stroke accelerations that go with
 // s (cyl.accel; cyl.length the lengths of s): a_i0 = a_i(s) - sum_k S_ik L''_k. max_accel the
 // bound A_k per cylinder [m/s^2]; g_U gravity in U; d1 = dq/dL per cylinder at s
-// (StrokeToAngleRates). Arithmetic only.
+// (StrokeToAngleRates). `external` (optional): the ZMP sums of a sensed external load (sczmp's
+// load_correction; load_wrench.h), added to every corner's sums and to the CoG's static sums
+// (fz0, fz0 x_G, fz0 y_G), fz0 = -g_U,z M, so that the scope bounds the corrected
+// F_diff = ZMP' - CoG'. Arithmetic only.
 ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
                              const MassMotion& at_s, const CylinderState& cyl,
                              const Eigen::Vector3d& d1, const Eigen::Vector3d& max_accel,
-                             bool rotational_inertia, const Eigen::Vector3d& g_U);
+                             bool rotational_inertia, const Eigen::Vector3d& g_U,
+                             const ZmpSums* external = nullptr);
+
+// The CoG corrected by a sensed external load: the static ZMP sums of the model's bodies at
+// centre of mass `com` (U [m]) with total mass `mass` [kg] under g_U, plus `external`:
+//   x = (fz0 x_G + e.mx) / (fz0 + e.fz), y = (fz0 y_G + e.my) / (fz0 + e.fz), fz0 = -g_U,z M.
+// The CoG itself when external is zero. ok = false when the denominator is not positive.
+struct CorrectedCog {
+  bool ok = false;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+};
+CorrectedCog LoadCorrectedCog(const Eigen::Vector3d& com, double mass, const Eigen::Vector3d& g_U,
+                              const ZmpSums& external);
 
 // Convenience form (tests, tools): from lengths, rates and stroke accelerations and the swing.
 ScopeBox KinematicErrorScope(const ExcavatorKinematics& kin, const CylinderState& cyl,

@@ -32,6 +32,12 @@ std::vector<TunableParam> WarningTunables() {
           {"warning.debounce", {"0.0", "0.03", "0.1"}}};
 }
 
+std::vector<TunableParam> LoadCorrectionTunables() {
+  return {{"load_correction.filter", {"none", "first_order", "butterworth2"}, true},
+          {"load_correction.cutoff_hz", {"0.5", "1.0", "2.0", "5.0", "10.0"}, true},
+          {"load_correction.load", {"general", "vertical"}, true}};
+}
+
 TunableParam DifferentiationTunable() {
   return {"differentiation",
           {"{method: one_sided2}", "{method: savitzky_golay, window: 7, order: 2}",

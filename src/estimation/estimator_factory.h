@@ -23,6 +23,9 @@ namespace tiplab {
 struct TunableParam {
   std::string path;
   std::vector<std::string> values;
+  // Tuned only when the estimator's parameters already have the path's first key (a section
+  // whose presence switches an option on, as load_correction): tuning must not switch it on.
+  bool only_when_present = false;
 };
 
 struct EstimatorEntry {
@@ -55,6 +58,9 @@ std::unique_ptr<Estimator> MakeEstimator(const std::string& name, const Estimato
 // The tuning grid of the warning, shared by every estimator (threshold, hysteresis, debounce).
 std::vector<TunableParam> WarningTunables();
 // The differentiator grid of the ZMP-type estimators (and the Kalman ZMP's swing).
+// The load correction's grid (sczmp, kalman_zmp): tuned only where the experiment has the
+// `load_correction` section (only_when_present).
+std::vector<TunableParam> LoadCorrectionTunables();
 TunableParam DifferentiationTunable();
 
 }  // namespace tiplab

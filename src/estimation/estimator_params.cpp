@@ -13,6 +13,31 @@ void Opt(const YamlMap& m, const char* key, bool* v) {
   if (m.has(key)) *v = m.getBool(key);
 }
 
+// The keys the load_sensing and load_correction sections share (friction, load, filter,
+// cutoff_hz, min_sine); calls l.finish() after `extra` has read its own keys.
+template <class Extra>
+void ReadLoadKeys(const YamlMap& l, double sample_period, LoadSensingParams* ls, Extra extra) {
+  if (l.has("friction")) ls->friction_model = l.getChoice("friction", {"model", "none"}) == "model";
+  if (l.has("load")) {
+    ls->load = l.getChoice("load", {"general", "vertical"}) == "general" ? ExternalLoad::kGeneral
+                                                                         : ExternalLoad::kVertical;
+  }
+  extra();
+  if (l.has("filter")) {
+    const std::string f = l.getChoice("filter", {"none", "first_order", "butterworth2"});
+    ls->filter_enabled = f != "none";
+    ls->filter = f == "first_order" ? FilterType::kFirstOrder : FilterType::kButterworth2;
+  }
+  OptPositive(l, "cutoff_hz", &ls->cutoff_hz);
+  if (ls->filter_enabled && !(ls->cutoff_hz < 0.5 / sample_period)) {
+    const std::string msg = "cutoff_hz must be below fs/2";
+    if (l.has("cutoff_hz")) l.get("cutoff_hz").fail(msg);
+    l.fail(msg);
+  }
+  if (l.has("min_sine")) ls->min_sine = l.getInRange("min_sine", 0.0, 1.0);
+  l.finish();
+}
+
 }  // namespace
 
 const char* AccelSourceName(AccelSource s) {
@@ -39,7 +64,8 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
       {"warning", kParamWarning},       {"accel_source", kParamAccelSource},
       {"differentiation", kParamDifferentiation}, {"rotational_inertia", kParamRotationalInertia},
       {"scope", kParamScope},           {"filter", kParamFilter},
-      {"kalman", kParamKalman},         {"load_sensing", kParamLoadSensing}};
+      {"kalman", kParamKalman},         {"load_sensing", kParamLoadSensing},
+      {"load_correction", kParamLoadCorrection}};
   std::string takes;
   for (const auto& [key, bit] : kKeys) {
     if (sections & bit) takes += std::string(takes.empty() ? "" : ", ") + key;
@@ -122,25 +148,16 @@ EstimatorParams ReadEstimatorParams(const YamlMap& map, double sample_period,
   if (map.has("load_sensing")) {
     const YamlMap l = map.getMap("load_sensing");
     LoadSensingParams& ls = p.load_sensing;
-    if (l.has("friction")) ls.friction_model = l.getChoice("friction", {"model", "none"}) == "model";
-    if (l.has("load")) {
-      ls.load = l.getChoice("load", {"general", "vertical"}) == "general" ? ExternalLoad::kGeneral
-                                                                          : ExternalLoad::kVertical;
-    }
-    if (l.has("dynamics")) ls.dynamics = l.getChoice("dynamics", {"motion", "static"}) == "motion";
-    if (l.has("filter")) {
-      const std::string f = l.getChoice("filter", {"none", "first_order", "butterworth2"});
-      ls.filter_enabled = f != "none";
-      ls.filter = f == "first_order" ? FilterType::kFirstOrder : FilterType::kButterworth2;
-    }
-    OptPositive(l, "cutoff_hz", &ls.cutoff_hz);
-    if (ls.filter_enabled && !(ls.cutoff_hz < 0.5 / p.sample_period)) {
-      const std::string msg = "cutoff_hz must be below fs/2";
-      if (l.has("cutoff_hz")) l.get("cutoff_hz").fail(msg);
-      l.fail(msg);
-    }
-    if (l.has("min_sine")) ls.min_sine = l.getInRange("min_sine", 0.0, 1.0);
-    l.finish();
+    ReadLoadKeys(l, p.sample_period, &ls, [&] {
+      if (l.has("dynamics")) ls.dynamics = l.getChoice("dynamics", {"motion", "static"}) == "motion";
+    });
+  }
+  if (map.has("load_correction")) {
+    // Present means wanted unless `enabled: false` (a tuning grid switches it off that way).
+    const YamlMap l = map.getMap("load_correction");
+    LoadCorrectionParams& lc = p.load_correction;
+    lc.enabled = true;
+    ReadLoadKeys(l, p.sample_period, &lc.sensing, [&] { Opt(l, "enabled", &lc.enabled); });
   }
   map.finish();
   return p;

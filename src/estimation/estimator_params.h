@@ -61,6 +61,14 @@ struct LoadSensingParams {
   double min_sine = 0.1;
 };
 
+// load_correction (sczmp, kalman_zmp; docs/estimators.md, "Load correction"): the wrench sensed
+// from the pressures (as load_sensing's, with the host estimator's own motion estimate in the
+// attachment's inverse dynamics) added to the host's ZMP sums. `sensing.dynamics` is unused.
+struct LoadCorrectionParams {
+  bool enabled = false;
+  LoadSensingParams sensing;
+};
+
 struct EstimatorParams {
   double sample_period = 0.01;  // nominal sample period T [s] (filters, differentiators)
   WarningConfig warning;        // all estimators
@@ -77,11 +85,13 @@ struct EstimatorParams {
   KalmanParams kalman;
   // load_sensing
   LoadSensingParams load_sensing;
+  // sczmp, kalman_zmp: the load-sensed correction
+  LoadCorrectionParams load_correction;
 };
 
 // Key sections (bit flags): warning {threshold, hysteresis, debounce}; accel_source;
 // differentiation {method, window, order}; rotational_inertia; scope {mode, fixed};
-// filter {type, cutoff_hz}; kalman {...}; load_sensing {...}.
+// filter {type, cutoff_hz}; kalman {...}; load_sensing {...}; load_correction {...}.
 enum ParamSection : unsigned {
   kParamWarning = 1u << 0,
   kParamAccelSource = 1u << 1,
@@ -91,6 +101,7 @@ enum ParamSection : unsigned {
   kParamFilter = 1u << 5,
   kParamKalman = 1u << 6,
   kParamLoadSensing = 1u << 7,
+  kParamLoadCorrection = 1u << 8,
 };
 
 // Reads the keys of `map` (all optional) over the defaults, with sample_period given; a key

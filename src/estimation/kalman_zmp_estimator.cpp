@@ -13,7 +13,8 @@ KalmanZmpEstimator::KalmanZmpEstimator(const ExcavatorKinematics& kin,
           StrokeKalman(params.sample_period, params.kalman.jerk_psd),
           StrokeKalman(params.sample_period, params.kalman.jerk_psd)},
       swing_(params.differentiation, params.sample_period),
-      attitude_(params.kalman.attitude_time_constant, params.sample_period) {
+      attitude_(params.kalman.attitude_time_constant, params.sample_period),
+      correction_(kin_, params.load_correction.sensing, params.sample_period) {
   for (int k = 0; k < kNumCylinders; ++k) {
     max_accel_[k] = kin_.model().cylinder(static_cast<CylinderId>(k)).max_acceleration;
   }
@@ -27,6 +28,7 @@ std::vector<TunableParam> KalmanZmpEstimator::Tunables() {
       {"kalman.gyro_rate_sigma", {"0.003", "0.01", "0.03"}},
       {"kalman.attitude_time_constant", {"0.3", "1.0", "3.0"}},
       DifferentiationTunable()};
+  for (auto& l : LoadCorrectionTunables()) t.push_back(l);
   for (auto& w : WarningTunables()) t.push_back(w);
   return t;
 }
@@ -36,6 +38,8 @@ void KalmanZmpEstimator::reset() {
   swing_.reset();
   attitude_.reset();
   rate_count_ = 0;
+  correction_.reset();
+  wrench_ = PlanarWrench{};
   resetBase();
 }
 
@@ -133,8 +137,23 @@ Estimate KalmanZmpEstimator::update(const SensorSample& sample) {
   if (has_attitude && kp.base_rocking) addBaseRocking(imu, &mm);
   const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
-  last_point_ = z.zmp;
-  return finish(sample.time, z.zmp, z.force, z.com.z());
+  if (!params_.load_correction.enabled) {
+    last_point_ = z.zmp;
+    return finish(sample.time, z.zmp, z.force, z.com.z());
+  }
+  // The sensed wrench with the filtered motion (and the rocking, tilted gravity) in the
+  // attachment's inverse dynamics; its sums added to the ZMP's.
+  PlanarWrench w;
+  if (!correction_.sense(sample, mk_, s.value, c.rate, mm, g, kp.rotational_inertia, &w)) {
+    return invalid(sample.time);
+  }
+  const WrenchInU ext = ExternalWrenchInU(kin_.model(), w, sw.angle);
+  ZmpSums sums = ZmpMomentSums(mk_.masses(), mm, g);
+  sums += ext.sums;
+  if (!(sums.fz > 0)) return invalid(sample.time);  // the load would lift the machine
+  wrench_ = w;
+  last_point_ = Eigen::Vector2d(sums.mx / sums.fz, sums.my / sums.fz);
+  return finish(sample.time, last_point_, z.force + ext.force, z.com.z());
 }
 
 void KalmanZmpEstimator::addBaseRocking(const ImuSample& imu, MassMotion* mm) {

@@ -4,6 +4,8 @@
 // stroke-to-angle derivatives at the predicted state); the filtered (L, L', L'') then go
 // through the exact kinematics to the ZMP (point masses plus, by default, the links' planar
 // I alpha term), with gravity tilted by the undercarriage IMU when kalman.use_imu is set.
+// With `load_correction` (docs/estimators.md, "Load correction") the ZMP sums gain the wrench
+// sensed from the cylinder pressures, its inverse dynamics taken with the filtered motion.
 #pragma once
 
 #include <array>
@@ -11,6 +13,7 @@
 #include "estimation/attitude_filter.h"
 #include "estimation/estimator_base.h"
 #include "estimation/estimator_factory.h"
+#include "estimation/load_correction.h"
 #include "estimation/stroke_kalman.h"
 #include "estimation/swing_from_sensors.h"
 
@@ -23,9 +26,12 @@ class KalmanZmpEstimator final : public EstimatorBase {
   void reset() override;
   const char* name() const override { return "kalman_zmp"; }
   // differentiation: the swing encoder's (realistic sensors).
-  static constexpr unsigned kParamSections = kParamWarning | kParamKalman | kParamDifferentiation;
+  static constexpr unsigned kParamSections =
+      kParamWarning | kParamKalman | kParamDifferentiation | kParamLoadCorrection;
   static std::vector<TunableParam> Tunables();
   const StrokeKalman& filter(int cylinder) const { return kf_[cylinder]; }
+  // The sensed wrench of the last valid update with load_correction (S's side plane).
+  const PlanarWrench& lastWrench() const { return wrench_; }
 
  private:
   void addBaseRocking(const ImuSample& imu, MassMotion* mm);
@@ -46,6 +52,8 @@ class KalmanZmpEstimator final : public EstimatorBase {
   double rate_hist_[2][2] = {{0, 0}, {0, 0}};
   int rate_count_ = 0;
   Eigen::Vector2d last_point_ = Eigen::Vector2d::Zero();
+  LoadCorrection correction_;
+  PlanarWrench wrench_;
 };
 
 }  // namespace tiplab

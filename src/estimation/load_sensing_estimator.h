@@ -6,12 +6,9 @@
 // accelerations at all (the pressures carry the attachment's dynamics).
 #pragma once
 
-#include <array>
-
 #include "estimation/estimator_base.h"
 #include "estimation/estimator_factory.h"
-#include "estimation/filters.h"
-#include "estimation/load_wrench.h"
+#include "estimation/load_correction.h"
 #include "estimation/motion_from_sensors.h"
 
 namespace tiplab {
@@ -30,16 +27,8 @@ class LoadSensingEstimator final : public EstimatorBase {
   const PlanarWrench& lastWrench() const { return wrench_; }
 
  private:
-  // Low-passes (fx, fz, moment about the bucket pivot C4): constant for a payload held still.
-  PlanarWrench filtered(const PlanarWrench& w, const Eigen::Vector2d& c4);
-
   MotionFromSensors motion_;
-  AttachmentLoad load_;
-  std::array<SealFrictionModel, kNumCylinders> friction_;
-  std::array<double, kNumCylinders> area_cap_, area_rod_;
-  std::array<Biquad, 3> biquad_;
-  std::array<FirstOrderLowPass, 3> first_order_;
-  bool started_ = false;
+  LoadCorrection sensing_;  // pressures -> the (filtered) external wrench
   PlanarWrench wrench_;
 };
 

@@ -7,7 +7,8 @@ namespace tiplab {
 SczmpEstimator::SczmpEstimator(const ExcavatorKinematics& kin, const EstimatorParams& params)
     : EstimatorBase(kin, params),
       motion_(kin_, params),
-      compensator_(params.filter, params.cutoff_hz, params.sample_period) {
+      compensator_(params.filter, params.cutoff_hz, params.sample_period),
+      correction_(kin_, params.load_correction.sensing, params.sample_period) {
   for (int k = 0; k < kNumCylinders; ++k) {
     max_accel_[k] = kin_.model().cylinder(static_cast<CylinderId>(k)).max_acceleration;
   }
@@ -19,6 +20,7 @@ std::vector<TunableParam> SczmpEstimator::Tunables() {
       {"filter.cutoff_hz", {"2.0", "5.0", "10.0", "15.0", "20.0", "30.0"}},
       {"scope.mode", {"none", "fixed", "kinematic"}},
       DifferentiationTunable()};
+  for (auto& l : LoadCorrectionTunables()) t.push_back(l);
   for (auto& w : WarningTunables()) t.push_back(w);
   return t;
 }
@@ -27,6 +29,8 @@ void SczmpEstimator::reset() {
   motion_.reset();
   compensator_.reset();
   scope_ = ScopeBox{};
+  correction_.reset();
+  wrench_ = PlanarWrench{};
   resetBase();
 }
 
@@ -43,15 +47,37 @@ Estimate SczmpEstimator::update(const SensorSample& sample) {
   mk_.motion(s, sw.rate, sw.accel, params_.rotational_inertia, &mm);
   const ZmpResult z = PointMassZmp(mk_.masses(), mm, g);
   if (!z.ok) return invalid(sample.time);
+  const bool corrected = params_.load_correction.enabled;
+  Eigen::Vector2d cog = z.com.head<2>(), zmp = z.zmp;
+  Eigen::Vector3d f_r = z.force;
+  WrenchInU ext;
+  if (corrected) {
+    // The sensed wrench with this estimator's own motion in the attachment's inverse dynamics,
+    // added to the ZMP sums and to the CoG's static sums alike.
+    PlanarWrench w;
+    if (!correction_.sense(sample, mk_, s, c.rate, mm, g, params_.rotational_inertia, &w)) {
+      return invalid(sample.time);
+    }
+    ext = ExternalWrenchInU(kin_.model(), w, sw.angle);
+    ZmpSums sums = ZmpMomentSums(mk_.masses(), mm, g);
+    sums += ext.sums;
+    const CorrectedCog cc = LoadCorrectedCog(z.com, total_mass_, g, ext.sums);
+    if (!(sums.fz > 0) || !cc.ok) return invalid(sample.time);  // the load would lift it
+    wrench_ = w;
+    cog = cc.point;
+    zmp = Eigen::Vector2d(sums.mx / sums.fz, sums.my / sums.fz);
+    f_r += ext.force;
+  }
   switch (params_.scope_mode) {
     case ScopeMode::kNone: scope_ = ScopeBox{}; break;
     case ScopeMode::kFixed: scope_ = FixedErrorScope(params_.scope_fixed); break;
     case ScopeMode::kKinematic:
-      scope_ = KinematicErrorScope(mk_, s, mm, c, d1, max_accel_, params_.rotational_inertia, g);
+      scope_ = KinematicErrorScope(mk_, s, mm, c, d1, max_accel_, params_.rotational_inertia, g,
+                                   corrected ? &ext.sums : nullptr);
       break;
   }
-  const Eigen::Vector2d p = compensator_.step(z.com.head<2>(), z.zmp, scope_);
-  return finish(sample.time, p, z.force, z.com.z());
+  const Eigen::Vector2d p = compensator_.step(cog, zmp, scope_);
+  return finish(sample.time, p, f_r, z.com.z());
 }
 
 }  // namespace tiplab

@@ -8,6 +8,7 @@ target_sources(tiplab_estimation PRIVATE
   estimation/estimator_params.cpp
   estimation/filters.cpp
   estimation/kalman_zmp_estimator.cpp
+  estimation/load_correction.cpp
   estimation/load_sensing_estimator.cpp
   estimation/load_wrench.cpp
   estimation/mass_kinematics.cpp

@@ -126,6 +126,9 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
     log += fmt::format("{},0,start,,{:.9g},1,1\n", CsvField(es.label), j_cur);
     for (int pass = 1; pass <= train.tuning.passes; ++pass) {
       for (const TunableParam& tp : FindEstimator(es.name).tunables) {
+        // Looked up through a const node: a non-const operator[] would add the key.
+        const YAML::Node& present = current;
+        if (tp.only_when_present && !present[tp.path.substr(0, tp.path.find('.'))]) continue;
         std::string best_value;
         double j_best = j_cur;
         for (const std::string& v : tp.values) {
