@@ -123,6 +123,74 @@ std::shared_ptr<const std::string> ReadInputText(const std::string& path, const 
   return std::make_shared<const std::string>(text.str());
 }
 
+Sweep ReadSweep(const YamlMap& sm, const YamlKeys& keys, std::size_t scenarios, int seeds) {
+  // A cross product of axes, or an explicit list of cases. The case count is checked as a
+  // product before anything is listed (in long double: a product of many axes can overflow).
+  const auto too_many = [&](long double points, std::size_t max_cases) {
+    const long double cases = points * scenarios * seeds;
+    if (cases > static_cast<long double>(max_cases)) {
+      std::ostringstream os;
+      os << "the sweep has " << static_cast<double>(points) << " points x " << scenarios
+         << " scenarios x " << seeds << " seeds = " << static_cast<double>(cases)
+         << " cases, more than max_cases = " << max_cases
+         << (max_cases < kMaxCasesLimit ? "; raise max_cases if that is meant" : "");
+      sm.fail(os.str());
+    }
+  };
+  const std::string mode = sm.getChoice("mode", {"product", "list"});
+  const std::size_t max_cases =
+      sm.has("max_cases")
+          ? static_cast<std::size_t>(sm.getIntInRange("max_cases", 1, kMaxCasesLimit))
+          : kDefaultMaxCases;
+  if (mode == "product") {
+    const YamlSeq axes = sm.getSeq("axes");
+    if (axes.size() == 0) axes.fail("a product sweep needs at least one axis");
+    std::vector<Sweep::Axis> list;
+    long double points = 1;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const YamlMap ax = axes.at(a).asMap();
+      Sweep::Axis axis;
+      axis.path = ax.getString("path");
+      CheckSweepPath(ax.get("path"), axis.path);
+      const YamlSeq values = ax.getSeq("values");
+      if (values.size() == 0) values.fail("a sweep axis needs at least one value");
+      ax.finish();
+      for (std::size_t v = 0; v < values.size(); ++v) {
+        axis.values.push_back(YAML::Clone(values.at(v).node()));
+        axis.labels.push_back(LabelText(values.at(v).node()));
+      }
+      axis.source = keys;
+      axis.source.insert(axis.source.end(), {"axes", std::to_string(a), "values"});
+      points *= values.size();
+      too_many(points, max_cases);
+      list.push_back(std::move(axis));
+    }
+    sm.finish();
+    return Sweep::Product(std::move(list));
+  }
+  {
+    const YamlSeq cases = sm.getSeq("cases");
+    if (cases.size() == 0) cases.fail("a list sweep needs at least one case");
+    too_many(cases.size(), max_cases);
+    std::vector<SweepPoint> points;
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      const YamlMap cm = cases.at(c).asMap();
+      SweepPoint sp;
+      for (const std::string& k : cm.keys()) {
+        CheckSweepPath(cm.get(k), k);
+        YamlKeys source = keys;
+        source.insert(source.end(), {"cases", std::to_string(c), k});
+        sp.settings.push_back(SweepSetting{k, YAML::Clone(cm.get(k).node()), source});
+        sp.label += (sp.label.empty() ? "" : ", ") + k + "=" + LabelText(cm.get(k).node());
+      }
+      cm.finish();
+      points.push_back(sp);
+    }
+    sm.finish();
+    return Sweep::List(std::move(points));
+  }
+}
+
 Sweep Sweep::Base() {
   Sweep s;
   s.list_.push_back(SweepPoint{{}, "base"});
@@ -325,69 +393,8 @@ ExperimentSpec LoadExperiment(const std::string& path, bool apply_tuned) {
   e.paper_claims = out.getBool("paper_claims");
   out.finish();
 
-  // Sweep: a cross product of axes, or an explicit list of cases. The case count is checked as
-  // a product before anything is listed (in long double: a product of many axes can overflow).
-  const auto too_many = [&](const YamlMap& sm, long double points, std::size_t max_cases) {
-    const long double cases = points * scenarios.size() * e.seed_count;
-    if (cases > static_cast<long double>(max_cases)) {
-      std::ostringstream os;
-      os << "the sweep has " << static_cast<double>(points) << " points x " << scenarios.size()
-         << " scenarios x " << e.seed_count << " seeds = " << static_cast<double>(cases)
-         << " cases, more than max_cases = " << max_cases
-         << (max_cases < kMaxCasesLimit ? "; raise max_cases if that is meant" : "");
-      sm.fail(os.str());
-    }
-  };
   if (const auto sw = top.find("sweep")) {
-    const YamlMap sm = sw->asMap();
-    const std::string mode = sm.getChoice("mode", {"product", "list"});
-    const std::size_t max_cases =
-        sm.has("max_cases")
-            ? static_cast<std::size_t>(sm.getIntInRange("max_cases", 1, kMaxCasesLimit))
-            : kDefaultMaxCases;
-    if (mode == "product") {
-      const YamlSeq axes = sm.getSeq("axes");
-      if (axes.size() == 0) axes.fail("a product sweep needs at least one axis");
-      std::vector<Sweep::Axis> list;
-      long double points = 1;
-      for (std::size_t a = 0; a < axes.size(); ++a) {
-        const YamlMap ax = axes.at(a).asMap();
-        Sweep::Axis axis;
-        axis.path = ax.getString("path");
-        CheckSweepPath(ax.get("path"), axis.path);
-        const YamlSeq values = ax.getSeq("values");
-        if (values.size() == 0) values.fail("a sweep axis needs at least one value");
-        ax.finish();
-        for (std::size_t v = 0; v < values.size(); ++v) {
-          axis.values.push_back(YAML::Clone(values.at(v).node()));
-          axis.labels.push_back(LabelText(values.at(v).node()));
-        }
-        axis.source = {"sweep", "axes", std::to_string(a), "values"};
-        points *= values.size();
-        too_many(sm, points, max_cases);
-        list.push_back(std::move(axis));
-      }
-      e.points = Sweep::Product(std::move(list));
-    } else {
-      const YamlSeq cases = sm.getSeq("cases");
-      if (cases.size() == 0) cases.fail("a list sweep needs at least one case");
-      too_many(sm, cases.size(), max_cases);
-      std::vector<SweepPoint> points;
-      for (std::size_t c = 0; c < cases.size(); ++c) {
-        const YamlMap cm = cases.at(c).asMap();
-        SweepPoint sp;
-        for (const std::string& k : cm.keys()) {
-          CheckSweepPath(cm.get(k), k);
-          sp.settings.push_back(SweepSetting{k, YAML::Clone(cm.get(k).node()),
-                                             {"sweep", "cases", std::to_string(c), k}});
-          sp.label += (sp.label.empty() ? "" : ", ") + k + "=" + LabelText(cm.get(k).node());
-        }
-        cm.finish();
-        points.push_back(sp);
-      }
-      e.points = Sweep::List(std::move(points));
-    }
-    sm.finish();
+    e.points = ReadSweep(sw->asMap(), {"sweep"}, scenarios.size(), e.seed_count);
   } else if (scenarios.size() * e.seed_count > kDefaultMaxCases) {
     seeds.fail("more than " + std::to_string(kDefaultMaxCases) + " cases");
   }

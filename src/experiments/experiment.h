@@ -78,6 +78,7 @@ class Sweep {
   SweepPoint at(std::size_t index) const;
   const std::vector<Axis>& axes() const { return axes_; }
   bool isProduct() const { return !axes_.empty(); }
+  bool hasConditions() const { return !conditions_.empty(); }
 
  private:
   SweepPoint innerAt(std::size_t index) const;
@@ -135,6 +136,11 @@ struct ExperimentSpec {
   // `train.conditions`: the train set's own condition matrix (other grounds, say) in place of
   // the experiment's `conditions` (empty: the train set shares the test's conditions).
   std::vector<Condition> train_conditions;
+  // `train.sweep`: the train set's own sweep in place of the experiment's `sweep` (other
+  // payloads, say), so that tuning sees none of the scored sweep values; crossed with the
+  // train set's conditions. Unset: the train set shares the test's sweep.
+  bool has_train_sweep = false;
+  Sweep train_points = Sweep::Base();
   TuningConfig tuning;
   std::string tuned_file;  // tuned_parameters: its params replaced the estimators' ("" none)
 
@@ -188,6 +194,10 @@ std::vector<Condition> ReadConditions(const YamlMap& cm, std::size_t cases_per_c
 // `ref`, the key that names the file, when given).
 std::shared_ptr<const std::string> ReadInputText(const std::string& path,
                                                  const YamlValue* ref = nullptr);
+
+// A `sweep:` map (`sweep:` or `train.sweep:`, at `keys` in the experiment file): its points,
+// at most `max_cases` (its key, default 100000) cases of scenarios x seeds each.
+Sweep ReadSweep(const YamlMap& sm, const YamlKeys& keys, std::size_t scenarios, int seeds);
 
 // The experiment with its train set in place of the test set (scenarios, seeds): what
 // `tiplab tune` resolves and simulates. Requires a train set.

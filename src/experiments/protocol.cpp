@@ -1,6 +1,7 @@
 #include "experiments/protocol.h"
 
 #include <set>
+#include <utility>
 
 #include "experiments/output_files.h"
 #include "experiments/yaml_edit.h"
@@ -81,6 +82,11 @@ void ReadProtocol(const YamlMap& top, const std::string& dir, bool apply_tuned, 
           ReadConditions(cs->asMap(), e->train_scenarios.size() * e->train_seed_count,
                          {"train", "conditions"});
     }
+    if (const auto sw = t.find("sweep")) {
+      e->has_train_sweep = true;
+      e->train_points = ReadSweep(sw->asMap(), {"train", "sweep"}, e->train_scenarios.size(),
+                                  e->train_seed_count);
+    }
     // No test scenario may also be a train scenario (the same text, before any sweep).
     std::set<std::string> test;
     for (const auto& s : e->scenarios) test.insert(CanonicalYaml(s));
@@ -115,10 +121,26 @@ ExperimentSpec TrainSpec(const ExperimentSpec& e) {
   t.scenario_sources = e.train_scenario_sources;
   t.scenario_texts = e.train_scenario_texts;
   t.scenario_keys = e.train_scenario_keys;
-  if (!e.train_conditions.empty()) {
+  if (e.has_train_sweep) {
+    // Its own sweep, crossed with the train conditions, else with the test's when it has any.
+    const bool test_conditions = e.points.hasConditions();
+    // Moved in from a copy, never copy-assigned: that would assign YAML nodes element-wise,
+    // rewriting the test sweep's nodes that t.points shares with e.points.
+    Sweep own(e.train_points);
+    t.points = std::move(own);
+    t.sweep_points = t.points.size();
+    if (!e.train_conditions.empty()) {
+      t.conditions = e.train_conditions;
+      t.points.setConditions(e.train_conditions);
+    } else if (test_conditions) {
+      t.points.setConditions(e.conditions);
+    }
+  } else if (!e.train_conditions.empty()) {
     t.conditions = e.train_conditions;
     t.points.setConditions(e.train_conditions);
   }
+  t.has_train_sweep = false;
+  t.train_points = Sweep::Base();
   t.train_conditions.clear();
   t.seed_base = e.train_seed_base;
   t.seed_count = e.train_seed_count;

@@ -1,6 +1,7 @@
 // The train/test protocol of an experiment file (docs/experiments.md, "Fair protocol"):
-//   train: {scenarios: [...], seeds: {base, count}, conditions: {...}}   the tuning set of
-//          `tiplab tune` (its optional condition matrix replaces the experiment's: other grounds)
+//   train: {scenarios: [...], seeds: {base, count}, conditions: {...}, sweep: {...}}   the
+//          tuning set of `tiplab tune` (its optional condition matrix and sweep replace the
+//          experiment's: other grounds, other payloads)
 //   tuning: {false_alarm_penalty, missed_penalty, lead_reward, passes}   its objective
 //   tuned_parameters: FILE   parameters written by `tiplab tune`, replacing the estimators'
 // all optional. `scenarios` and `seeds` stay the test set, the only cases `tiplab run` scores.

@@ -94,11 +94,13 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
       for (const SweepSetting& s : c.settings) refuse(s);
     }
   }
-  if (e.points.isProduct()) {
-    for (const Sweep::Axis& ax : e.points.axes()) refuse(SweepSetting{ax.path, {}, {}});
-  } else {
-    for (std::size_t p = 0; p < e.points.pointsPerCondition(); ++p) {
-      for (const SweepSetting& s : e.points.at(p).settings) refuse(s);
+  for (const Sweep* sweep : {&e.points, &e.train_points}) {
+    if (sweep->isProduct()) {
+      for (const Sweep::Axis& ax : sweep->axes()) refuse(SweepSetting{ax.path, {}, {}});
+    } else {
+      for (std::size_t p = 0; p < sweep->pointsPerCondition(); ++p) {
+        for (const SweepSetting& s : sweep->at(p).settings) refuse(s);
+      }
     }
   }
   const auto t0 = std::chrono::steady_clock::now();

@@ -56,6 +56,7 @@ struct Parts {
   std::string train_seeds = "{base: 99, count: 2}";
   std::string tuned;  // tuned_parameters line
   std::string train_conditions;  // lines under train: (indented by two), optional
+  std::string sweep;             // a top-level sweep: line, optional
   std::string estimators =
       "  - {name: cog}\n"
       "  - name: sczmp\n    params: {accel_source: measured}\n"
@@ -69,7 +70,7 @@ fs::path Write(const std::string& file, const Parts& p) {
   std::ofstream out(path);
   out << "kind: experiment\nname: protocol_test\ndescription: test\nmodel: " << TIPLAB_SOURCE_DIR
       << "/models/" << p.model << ".yaml\nscenarios:\n" << p.test
-      << "seeds: {base: 5, count: 2}\ntrain:\n  seeds: " << p.train_seeds << "\n  scenarios:\n"
+      << "seeds: {base: 5, count: 2}\n" << p.sweep << "train:\n  seeds: " << p.train_seeds << "\n  scenarios:\n"
       << [&] {  // indent the train scenarios by two more spaces
            std::string s, line;
            std::istringstream in(p.train);
@@ -225,6 +226,53 @@ TEST(Protocol, TrainConditionsReplaceTheTestConditionsForTuningOnly) {
   bad.train_conditions.replace(bad.train_conditions.find("1.25e8"), 6, "-1");
   EXPECT_THAT(ErrorOf(Write("bad_train_condition.yaml", bad)),
               ::testing::ContainsRegex("bad_train_condition.yaml:[0-9]+:[0-9]+"));
+}
+
+// A train set with its own sweep (other payloads) is tuned on those points only; the test set
+// keeps the experiment's sweep; an error in a train sweep value names its line.
+TEST(Protocol, TrainSweepReplacesTheTestSweepForTuningOnly) {
+  Parts a;
+  a.sweep = "sweep: {mode: list, cases: [{scenario.payload.mass: 0.0}, {scenario.payload.mass: 1.0}]}\n";
+  a.train_conditions = "  sweep:\n    mode: product\n    axes:\n"
+                       "      - {path: scenario.payload.mass, values: [0.3, 0.7, 1.4]}\n";
+  const ExperimentSpec e = LoadExperiment(Write("train_sweep.yaml", a).string(), false);
+  EXPECT_EQ(e.caseCount(), 2u * 2u * 2u);  // 2 test scenarios x 2 points x 2 seeds
+  const ExperimentSpec t = TrainSpec(e);
+  ASSERT_EQ(t.caseCount(), 1u * 3u * 2u);  // 1 train scenario x 3 points x 2 seeds
+  std::multiset<double> test_mass, train_mass;
+  for (std::size_t i = 0; i < e.caseCount(); ++i) {
+    test_mass.insert(ResolveCase(e, CaseOf(e, i)).scenario.payload_mass);
+  }
+  for (std::size_t i = 0; i < t.caseCount(); ++i) {
+    train_mass.insert(ResolveCase(t, CaseOf(t, i)).scenario.payload_mass);
+  }
+  EXPECT_EQ(test_mass, (std::multiset<double>{0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0}));
+  EXPECT_EQ(train_mass, (std::multiset<double>{0.3, 0.3, 0.7, 0.7, 1.4, 1.4}));
+  // TrainSpec left the experiment's own sweep as it was (no YAML node written through).
+  EXPECT_EQ(ResolveCase(e, CaseOf(e, 2)).scenario.payload_mass, 1.0);
+  Parts bad = a;
+  bad.train_conditions.replace(bad.train_conditions.find("1.4"), 3, "-1");
+  EXPECT_THAT(ErrorOf(Write("bad_train_sweep.yaml", bad)),
+              ::testing::ContainsRegex("bad_train_sweep.yaml:[0-9]+:[0-9]+"));
+}
+
+// The committed load-sensing experiment: no payload mass its train set is tuned on is a payload
+// mass its test set scores.
+TEST(Protocol, TheLoadSensingExperimentTrainsOnOtherPayloadsThanItScores) {
+  const ExperimentSpec e =
+      LoadExperiment(std::string(TIPLAB_SOURCE_DIR) + "/experiments/load_sensing.yaml", false);
+  const auto masses = [](const ExperimentSpec& spec) {
+    std::set<double> m;
+    for (std::size_t i = 0; i < spec.caseCount(); i += spec.seed_count) {
+      const CaseInputs c = ResolveCase(spec, CaseOf(spec, i));
+      m.insert(c.scenario.payload_mass);
+    }
+    return m;
+  };
+  const std::set<double> test = masses(e), train = masses(TrainSpec(e));
+  ASSERT_GE(test.size(), 3u);
+  ASSERT_GE(train.size(), 3u);
+  for (double m : train) EXPECT_EQ(test.count(m), 0u) << "train payload " << m << " kg is scored";
 }
 
 // At the estimator's own threshold the trade-off recomputation reproduces its warnings.
