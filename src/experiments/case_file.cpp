@@ -39,6 +39,13 @@ Json ReadExperimentJson(const std::string& path) {
   (void)f.count("cases");
   if (f.has("paper_claims")) (void)f.boolean("paper_claims");
   if (f.has("comparison_claims")) (void)f.boolean("comparison_claims");
+  if (f.has("load_sensing")) {
+    for (const Json& x : f.array("load_sensing")) {
+      const JsonFields g(x, path, "load_sensing[]");
+      (void)g.string("label");
+      (void)g.string("host");
+    }
+  }
   return j;
 }
 

@@ -58,10 +58,95 @@ Verdict WarnsEarlier(const SummaryRow &a, const SummaryRow &b) {
   return Holds(earlier && a.false_alarms <= b.false_alarms);
 }
 
+// One claim judged per cell: holds (on the means) in k of n testable cells, of which j beyond
+// the CIs; the cells where it holds and where it does not.
+struct CellClaim {
+  std::string text;
+  std::map<Verdict, std::vector<std::string>> cells;
+};
+
+std::string CellClaimRow(const CellClaim &c) {
+  const auto ids = [&](Verdict v) {
+    const auto it = c.cells.find(v);
+    return it == c.cells.end() ? std::vector<std::string>{} : it->second;
+  };
+  const auto join = [](const std::vector<std::string> &a, const std::vector<std::string> &b) {
+    std::string out;
+    for (const auto *v : {&a, &b}) {
+      for (const std::string &s : *v) out += (out.empty() ? "" : ", ") + s;
+    }
+    return out.empty() ? std::string("-") : out;
+  };
+  const std::vector<std::string> beyond = ids(Verdict::kSupported), means = ids(Verdict::kMeansOnly),
+                                 fails = ids(Verdict::kNotSupported);
+  const std::size_t n = beyond.size() + means.size() + fails.size();
+  return fmt::format("| {} | holds in {} of {} conditions ({} beyond the CIs) | {} | {} |\n", c.text,
+                     beyond.size() + means.size(), n, beyond.size(), join(beyond, means),
+                     join(fails, {}));
+}
+
+std::string LoadSensingClaims(const SummaryTable &table, const std::vector<std::string> &cell_ids,
+                              const std::vector<std::pair<int, int>> &cell_keys,
+                              const std::vector<std::string> &labels,
+                              const std::vector<LoadSensingLabel> &load_sensing) {
+  std::vector<std::string> kinematic;  // the estimators that do not read the pressures
+  for (const std::string &l : labels) {
+    bool senses = false;
+    for (const LoadSensingLabel &s : load_sensing) senses |= s.label == l;
+    if (!senses) kinematic.push_back(l);
+  }
+  std::vector<CellClaim> claims;
+  for (const LoadSensingLabel &s : load_sensing) {
+    CellClaim best{fmt::format("`{}` is more accurate than every estimator without load sensing",
+                               s.label), {}};
+    CellClaim host{fmt::format("`{}` is more accurate than `{}` (the same estimator uncorrected)",
+                               s.label, s.host), {}};
+    CellClaim warn{fmt::format("`{}` warns earlier than `{}` at no more false alarms", s.label,
+                               s.host), {}};
+    for (std::size_t c = 0; c < cell_ids.size(); ++c) {
+      const auto [sc, pt] = cell_keys[c];
+      const SummaryRow *a = table.find(sc, pt, s.label);
+      if (!a) continue;
+      const SummaryRow *b = nullptr;  // the most accurate kinematic estimator of the cell
+      for (const std::string &l : kinematic) {
+        const SummaryRow *r = table.find(sc, pt, l);
+        if (r && r->rmse_x.n > 0 && (!b || r->rmse_x.mean < b->rmse_x.mean)) b = r;
+      }
+      if (b) {
+        const Verdict v = Less(a->rmse_x, b->rmse_x);
+        if (v != Verdict::kNotTestable) {
+          best.cells[v].push_back(cell_ids[c] + (v == Verdict::kNotSupported
+                                                     ? " (" + b->estimator + ")" : ""));
+        }
+      }
+      const SummaryRow *h = s.host.empty() ? nullptr : table.find(sc, pt, s.host);
+      if (h) {
+        const Verdict v = Less(a->rmse_x, h->rmse_x);
+        if (v != Verdict::kNotTestable) host.cells[v].push_back(cell_ids[c]);
+        const Verdict w = WarnsEarlier(*a, *h);
+        if (w != Verdict::kNotTestable) warn.cells[w].push_back(cell_ids[c]);
+      }
+    }
+    claims.push_back(best);
+    if (!s.host.empty()) claims.push_back(host), claims.push_back(warn);
+  }
+  std::string md =
+      "\n## Where load sensing wins and where it loses, per test cell\n\n"
+      "Load sensing: the estimators that read the cylinder pressures (`load_sensing`, or a "
+      "`load_correction` in SCZMP or the Kalman ZMP). A cell is a condition; \"holds\" is on "
+      "the mean RMSE x, \"beyond the CIs\" when the 95 % intervals do not overlap; against every "
+      "estimator without load sensing, a loss names the one that won. The warning claim is "
+      "testable only in cells with an event.\n\n"
+      "| claim | verdict | holds in | does not hold in |\n|---|---|---|---|\n";
+  for (const CellClaim &c : claims) md += CellClaimRow(c);
+  return md;
+}
+
 }  // namespace
 
 std::string ComparisonClaims(const SummaryTable &table, const std::vector<CaseResult> &cases,
-                             const std::string &title) {
+                             const std::string &title,
+                             const std::vector<LoadSensingLabel> &load_sensing) {
   std::vector<Cell> cells;
   std::vector<std::string> labels;
   std::map<std::pair<int, int>, std::size_t> cell_of;
@@ -229,6 +314,12 @@ std::string ComparisonClaims(const SummaryTable &table, const std::vector<CaseRe
                           list(Verdict::kNotSupported), list(Verdict::kNotTestable));
       }
     }
+  }
+  if (!load_sensing.empty()) {
+    std::vector<std::string> ids;
+    std::vector<std::pair<int, int>> keys;
+    for (const Cell &c : cells) ids.push_back(c.id), keys.emplace_back(c.scenario, c.point);
+    md += LoadSensingClaims(table, ids, keys, labels, load_sensing);
   }
   md +=
       "\nRead a lead time with the false alarms beside it: an estimator that "

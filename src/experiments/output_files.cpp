@@ -106,6 +106,24 @@ std::string ExperimentJson(const ExperimentSpec& e) {
   id["paper_claims"] = e.paper_claims;
   // A train/test experiment: claims.md is the comparison on its (test) cases.
   if (!e.train_scenarios.empty()) id["comparison_claims"] = true;
+  // Its estimators that read the cylinder pressures (load_sensing, or a load_correction not
+  // switched off), each with its uncorrected host: the estimator labelled by its type's name.
+  nlohmann::ordered_json ls = nlohmann::ordered_json::array();
+  const auto corrected = [](const EstimatorSpec& es) {
+    const YAML::Node lc = es.params["load_correction"];
+    return lc && !(lc["enabled"] && !lc["enabled"].as<bool>());
+  };
+  for (const EstimatorSpec& es : e.estimators) {
+    if (es.name != "load_sensing" && !corrected(es)) continue;
+    std::string host;
+    if (es.name != "load_sensing") {
+      for (const EstimatorSpec& h : e.estimators) {
+        if (h.label == es.name && h.name == es.name && !corrected(h)) host = h.label;
+      }
+    }
+    ls.push_back({{"label", es.label}, {"host", host}});
+  }
+  if (!e.train_scenarios.empty() && !ls.empty()) id["load_sensing"] = ls;
   return id.dump(2) + "\n";
 }
 

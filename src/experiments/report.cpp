@@ -106,7 +106,13 @@ ReportSummary WriteReport(const std::string& dir, const ReportOptions& opts) {
   if (exp.value("paper_claims", false)) {
     write("claims.md", PaperClaims(table, cases));
   } else if (exp.value("comparison_claims", false)) {
-    write("claims.md", ComparisonClaims(table, cases, title));
+    std::vector<LoadSensingLabel> ls;
+    if (exp.contains("load_sensing")) {
+      for (const Json& x : exp["load_sensing"]) {
+        ls.push_back({x["label"].get<std::string>(), x["host"].get<std::string>()});
+      }
+    }
+    write("claims.md", ComparisonClaims(table, cases, title, ls));
   }
   if (opts.plots && fs::exists("/usr/bin/python3")) {
     const std::string script = std::string(SourceDir()) + "/tools/plot_results.py";

@@ -89,5 +89,27 @@ TEST(ComparisonClaims, EarlierWarningAtNoMoreFalseAlarmsIsSupported) {
                             "- | - | 1 (c2) |"));
 }
 
+// "mine" as a load-sensing estimator corrected from sczmp: where it wins and loses, per cell.
+TEST(ComparisonClaims, LoadSensingWinsAndLossesArePerCellWithKOfN) {
+  const std::vector<CaseResult> cases = Cases();
+  const std::string md =
+      ComparisonClaims(BuildSummary(cases), cases, "t", {LoadSensingLabel{"mine", "sczmp"}});
+  EXPECT_THAT(md, HasSubstr("## Where load sensing wins and where it loses, per test cell"));
+  // The only estimator without load sensing is sczmp: c1 4.05 + 0.64 < 11.05 - 0.64 (beyond the
+  // CIs); c2 20 > 10, lost to sczmp.
+  EXPECT_THAT(md, HasSubstr("| `mine` is more accurate than every estimator without load sensing "
+                            "| holds in 1 of 2 conditions (1 beyond the CIs) | c1 | c2 (sczmp) |"));
+  EXPECT_THAT(md, HasSubstr("| `mine` is more accurate than `sczmp` (the same estimator "
+                            "uncorrected) | holds in 1 of 2 conditions (1 beyond the CIs) | c1 | "
+                            "c2 |"));
+  // c1: mine misses none (sczmp both) but raises 2 false alarms to sczmp's 0: does not hold;
+  // c2 has no event: not testable, so 0 of 1.
+  EXPECT_THAT(md, HasSubstr("| `mine` warns earlier than `sczmp` at no more false alarms | holds "
+                            "in 0 of 1 conditions (0 beyond the CIs) | - | c1 |"));
+  // Without load-sensing estimators the section is absent.
+  EXPECT_THAT(ComparisonClaims(BuildSummary(cases), cases, "t"),
+              ::testing::Not(HasSubstr("Where load sensing wins")));
+}
+
 }  // namespace
 }  // namespace tiplab
