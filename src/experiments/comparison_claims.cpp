@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -59,30 +60,30 @@ Verdict WarnsEarlier(const SummaryRow &a, const SummaryRow &b) {
 }
 
 // One claim judged per cell: holds (on the means) in k of n testable cells, of which j beyond
-// the CIs; the cells where it holds and where it does not.
+// the CIs; the cells where it holds and where it does not, in the tables' order.
 struct CellClaim {
   std::string text;
-  std::map<Verdict, std::vector<std::string>> cells;
+  std::vector<std::pair<std::size_t, std::string>> holds, fails;  // (cell index, text)
+  int beyond = 0;
+  bool with_ci = true;  // an accuracy claim (mean ± CI); a warning claim has no interval
+  void add(std::size_t cell, Verdict v, const std::string& id) {
+    if (v == Verdict::kNotTestable) return;
+    (v == Verdict::kNotSupported ? fails : holds).emplace_back(cell, id);
+    beyond += v == Verdict::kSupported;
+  }
 };
 
-std::string CellClaimRow(const CellClaim &c) {
-  const auto ids = [&](Verdict v) {
-    const auto it = c.cells.find(v);
-    return it == c.cells.end() ? std::vector<std::string>{} : it->second;
-  };
-  const auto join = [](const std::vector<std::string> &a, const std::vector<std::string> &b) {
+std::string CellClaimRow(CellClaim c) {
+  const auto join = [](std::vector<std::pair<std::size_t, std::string>> v) {
+    std::sort(v.begin(), v.end());
     std::string out;
-    for (const auto *v : {&a, &b}) {
-      for (const std::string &s : *v) out += (out.empty() ? "" : ", ") + s;
-    }
+    for (const auto &x : v) out += (out.empty() ? "" : ", ") + x.second;
     return out.empty() ? std::string("-") : out;
   };
-  const std::vector<std::string> beyond = ids(Verdict::kSupported), means = ids(Verdict::kMeansOnly),
-                                 fails = ids(Verdict::kNotSupported);
-  const std::size_t n = beyond.size() + means.size() + fails.size();
-  return fmt::format("| {} | holds in {} of {} conditions ({} beyond the CIs) | {} | {} |\n", c.text,
-                     beyond.size() + means.size(), n, beyond.size(), join(beyond, means),
-                     join(fails, {}));
+  return fmt::format("| {} | holds in {} of {} conditions{} | {} | {} |\n", c.text, c.holds.size(),
+                     c.holds.size() + c.fails.size(),
+                     c.with_ci ? fmt::format(" ({} beyond the CIs)", c.beyond) : std::string(),
+                     join(c.holds), join(c.fails));
 }
 
 std::string LoadSensingClaims(const SummaryTable &table, const std::vector<std::string> &cell_ids,
@@ -97,12 +98,13 @@ std::string LoadSensingClaims(const SummaryTable &table, const std::vector<std::
   }
   std::vector<CellClaim> claims;
   for (const LoadSensingLabel &s : load_sensing) {
-    CellClaim best{fmt::format("`{}` is more accurate than every estimator without load sensing",
-                               s.label), {}};
-    CellClaim host{fmt::format("`{}` is more accurate than `{}` (the same estimator uncorrected)",
-                               s.label, s.host), {}};
-    CellClaim warn{fmt::format("`{}` warns earlier than `{}` at no more false alarms", s.label,
-                               s.host), {}};
+    CellClaim best, host, warn;
+    best.text = fmt::format("`{}` is more accurate than every estimator without load sensing",
+                            s.label);
+    host.text = fmt::format("`{}` is more accurate than `{}` (the same estimator uncorrected)",
+                            s.label, s.host);
+    warn.text = fmt::format("`{}` warns earlier than `{}` at no more false alarms", s.label, s.host);
+    warn.with_ci = false;
     for (std::size_t c = 0; c < cell_ids.size(); ++c) {
       const auto [sc, pt] = cell_keys[c];
       const SummaryRow *a = table.find(sc, pt, s.label);
@@ -114,17 +116,12 @@ std::string LoadSensingClaims(const SummaryTable &table, const std::vector<std::
       }
       if (b) {
         const Verdict v = Less(a->rmse_x, b->rmse_x);
-        if (v != Verdict::kNotTestable) {
-          best.cells[v].push_back(cell_ids[c] + (v == Verdict::kNotSupported
-                                                     ? " (" + b->estimator + ")" : ""));
-        }
+        best.add(c, v, cell_ids[c] + (v == Verdict::kNotSupported ? " (" + b->estimator + ")" : ""));
       }
       const SummaryRow *h = s.host.empty() ? nullptr : table.find(sc, pt, s.host);
       if (h) {
-        const Verdict v = Less(a->rmse_x, h->rmse_x);
-        if (v != Verdict::kNotTestable) host.cells[v].push_back(cell_ids[c]);
-        const Verdict w = WarnsEarlier(*a, *h);
-        if (w != Verdict::kNotTestable) warn.cells[w].push_back(cell_ids[c]);
+        host.add(c, Less(a->rmse_x, h->rmse_x), cell_ids[c]);
+        warn.add(c, WarnsEarlier(*a, *h), cell_ids[c]);
       }
     }
     claims.push_back(best);

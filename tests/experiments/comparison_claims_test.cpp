@@ -105,7 +105,7 @@ TEST(ComparisonClaims, LoadSensingWinsAndLossesArePerCellWithKOfN) {
   // c1: mine misses none (sczmp both) but raises 2 false alarms to sczmp's 0: does not hold;
   // c2 has no event: not testable, so 0 of 1.
   EXPECT_THAT(md, HasSubstr("| `mine` warns earlier than `sczmp` at no more false alarms | holds "
-                            "in 0 of 1 conditions (0 beyond the CIs) | - | c1 |"));
+                            "in 0 of 1 conditions | - | c1 |"));
   // Without load-sensing estimators the section is absent.
   EXPECT_THAT(ComparisonClaims(BuildSummary(cases), cases, "t"),
               ::testing::Not(HasSubstr("Where load sensing wins")));
