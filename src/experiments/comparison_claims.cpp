@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -58,10 +59,91 @@ Verdict WarnsEarlier(const SummaryRow &a, const SummaryRow &b) {
   return Holds(earlier && a.false_alarms <= b.false_alarms);
 }
 
+// One claim judged per cell: holds (on the means) in k of n testable cells, of which j beyond
+// the CIs; the cells where it holds and where it does not, in the tables' order.
+struct CellClaim {
+  std::string text;
+  std::vector<std::pair<std::size_t, std::string>> holds, fails;  // (cell index, text)
+  int beyond = 0;
+  bool with_ci = true;  // an accuracy claim (mean ± CI); a warning claim has no interval
+  void add(std::size_t cell, Verdict v, const std::string& id) {
+    if (v == Verdict::kNotTestable) return;
+    (v == Verdict::kNotSupported ? fails : holds).emplace_back(cell, id);
+    beyond += v == Verdict::kSupported;
+  }
+};
+
+std::string CellClaimRow(CellClaim c) {
+  const auto join = [](std::vector<std::pair<std::size_t, std::string>> v) {
+    std::sort(v.begin(), v.end());
+    std::string out;
+    for (const auto &x : v) out += (out.empty() ? "" : ", ") + x.second;
+    return out.empty() ? std::string("-") : out;
+  };
+  return fmt::format("| {} | holds in {} of {} conditions{} | {} | {} |\n", c.text, c.holds.size(),
+                     c.holds.size() + c.fails.size(),
+                     c.with_ci ? fmt::format(" ({} beyond the CIs)", c.beyond) : std::string(),
+                     join(c.holds), join(c.fails));
+}
+
+std::string LoadSensingClaims(const SummaryTable &table, const std::vector<std::string> &cell_ids,
+                              const std::vector<std::pair<int, int>> &cell_keys,
+                              const std::vector<std::string> &labels,
+                              const std::vector<LoadSensingLabel> &load_sensing) {
+  std::vector<std::string> kinematic;  // the estimators that do not read the pressures
+  for (const std::string &l : labels) {
+    bool senses = false;
+    for (const LoadSensingLabel &s : load_sensing) senses |= s.label == l;
+    if (!senses) kinematic.push_back(l);
+  }
+  std::vector<CellClaim> claims;
+  for (const LoadSensingLabel &s : load_sensing) {
+    CellClaim best, host, warn;
+    best.text = fmt::format("`{}` is more accurate than every estimator without load sensing",
+                            s.label);
+    host.text = fmt::format("`{}` is more accurate than `{}` (the same estimator uncorrected)",
+                            s.label, s.host);
+    warn.text = fmt::format("`{}` warns earlier than `{}` at no more false alarms", s.label, s.host);
+    warn.with_ci = false;
+    for (std::size_t c = 0; c < cell_ids.size(); ++c) {
+      const auto [sc, pt] = cell_keys[c];
+      const SummaryRow *a = table.find(sc, pt, s.label);
+      if (!a) continue;
+      const SummaryRow *b = nullptr;  // the most accurate kinematic estimator of the cell
+      for (const std::string &l : kinematic) {
+        const SummaryRow *r = table.find(sc, pt, l);
+        if (r && r->rmse_x.n > 0 && (!b || r->rmse_x.mean < b->rmse_x.mean)) b = r;
+      }
+      if (b) {
+        const Verdict v = Less(a->rmse_x, b->rmse_x);
+        best.add(c, v, cell_ids[c] + (v == Verdict::kNotSupported ? " (" + b->estimator + ")" : ""));
+      }
+      const SummaryRow *h = s.host.empty() ? nullptr : table.find(sc, pt, s.host);
+      if (h) {
+        host.add(c, Less(a->rmse_x, h->rmse_x), cell_ids[c]);
+        warn.add(c, WarnsEarlier(*a, *h), cell_ids[c]);
+      }
+    }
+    claims.push_back(best);
+    if (!s.host.empty()) claims.push_back(host), claims.push_back(warn);
+  }
+  std::string md =
+      "\n## Where load sensing wins and where it loses, per test cell\n\n"
+      "Load sensing: the estimators that read the cylinder pressures (`load_sensing`, or a "
+      "`load_correction` in SCZMP or the Kalman ZMP). A cell is a condition; \"holds\" is on "
+      "the mean RMSE x, \"beyond the CIs\" when the 95 % intervals do not overlap; against every "
+      "estimator without load sensing, a loss names the one that won. The warning claim is "
+      "testable only in cells with an event.\n\n"
+      "| claim | verdict | holds in | does not hold in |\n|---|---|---|---|\n";
+  for (const CellClaim &c : claims) md += CellClaimRow(c);
+  return md;
+}
+
 }  // namespace
 
 std::string ComparisonClaims(const SummaryTable &table, const std::vector<CaseResult> &cases,
-                             const std::string &title) {
+                             const std::string &title,
+                             const std::vector<LoadSensingLabel> &load_sensing) {
   std::vector<Cell> cells;
   std::vector<std::string> labels;
   std::map<std::pair<int, int>, std::size_t> cell_of;
@@ -229,6 +311,12 @@ std::string ComparisonClaims(const SummaryTable &table, const std::vector<CaseRe
                           list(Verdict::kNotSupported), list(Verdict::kNotTestable));
       }
     }
+  }
+  if (!load_sensing.empty()) {
+    std::vector<std::string> ids;
+    std::vector<std::pair<int, int>> keys;
+    for (const Cell &c : cells) ids.push_back(c.id), keys.emplace_back(c.scenario, c.point);
+    md += LoadSensingClaims(table, ids, keys, labels, load_sensing);
   }
   md +=
       "\nRead a lead time with the false alarms beside it: an estimator that "

@@ -94,11 +94,13 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
       for (const SweepSetting& s : c.settings) refuse(s);
     }
   }
-  if (e.points.isProduct()) {
-    for (const Sweep::Axis& ax : e.points.axes()) refuse(SweepSetting{ax.path, {}, {}});
-  } else {
-    for (std::size_t p = 0; p < e.points.pointsPerCondition(); ++p) {
-      for (const SweepSetting& s : e.points.at(p).settings) refuse(s);
+  for (const Sweep* sweep : {&e.points, &e.train_points}) {
+    if (sweep->isProduct()) {
+      for (const Sweep::Axis& ax : sweep->axes()) refuse(SweepSetting{ax.path, {}, {}});
+    } else {
+      for (std::size_t p = 0; p < sweep->pointsPerCondition(); ++p) {
+        for (const SweepSetting& s : sweep->at(p).settings) refuse(s);
+      }
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -126,6 +128,9 @@ TuneResult TuneExperiment(const ExperimentSpec& e, const TuneOptions& o) {
     log += fmt::format("{},0,start,,{:.9g},1,1\n", CsvField(es.label), j_cur);
     for (int pass = 1; pass <= train.tuning.passes; ++pass) {
       for (const TunableParam& tp : LookUpEstimator(es.name).tunables) {
+        // Looked up through a const node: a non-const operator[] would add the key.
+        const YAML::Node& present = current;
+        if (tp.only_when_present && !present[tp.path.substr(0, tp.path.find('.'))]) continue;
         std::string best_value;
         double j_best = j_cur;
         for (const std::string& v : tp.values) {
