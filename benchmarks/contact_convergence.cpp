@@ -5,11 +5,18 @@
 //     the `rigid` ground at 1x, 3x, 10x, 30x, 100x its stiffness (static sinkage 10 um / factor,
 //     damping for the same damping ratio): CoP (U) against the rigid-base ZMP (the same
 //     mechanism with U locked) while every contact row carries load, and against the stiffest.
-//   ./build/opt/benchmarks/contact_convergence soil [drive=kinematic] [soil=lete_sand]
-//     a plastic soil at 8 .. 256 sections: tip time and CoP against the finest.
+//   ./build/opt/benchmarks/contact_convergence soil [drive=kinematic] [soil=lete_sand] [memory]
+//     a plastic soil. memory = envelope (default): the envelope memory at merging tolerances
+//     (CONTACT_STUDY_TOLS, default 1e-5,3e-6,1e-6,3e-7,1e-7,0) and sections
+//     (CONTACT_STUDY_SECTIONS, default 1) and memory step caps (CONTACT_STUDY_MAX_STEPS,
+//     undercarriage.soil_memory_max_step, default 0 = none), against tolerance 0 at 16 sections
+//     with the step capped at CONTACT_STUDY_REF_MAX_STEP (default 2e-4 s); memory = nodes: the node memory at
+//     8 .. 256 sections (CONTACT_STUDY_SECTIONS) against the last. Tip time, CoP against the
+//     reference, steps, CPU time of the run.
 #include <fmt/format.h>
 
 #include <cmath>
+#include <ctime>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -27,7 +34,8 @@ using namespace tiplab;
 
 const std::string kSrc = TIPLAB_SOURCE_DIR;
 
-ExcavatorModel ModelWithGround(const std::string& ground, int sections) {
+ExcavatorModel ModelWithGround(const std::string& ground, int sections,
+                               const std::string& memory = "", double tolerance = -1) {
   std::ifstream in(kSrc + "/models/paper_scale.yaml");
   std::ostringstream ss;
   ss << in.rdbuf();
@@ -39,7 +47,19 @@ ExcavatorModel ModelWithGround(const std::string& ground, int sections) {
   }
   t = std::regex_replace(t, std::regex("contact_sections: \\d+"),
                          "contact_sections: " + std::to_string(sections));
-  return ParseModel(t, "paper_scale_edited.yaml");
+  ExcavatorModel m = ParseModel(t, "paper_scale_edited.yaml");
+  if (!memory.empty()) m.undercarriage.soil_memory = memory;
+  if (tolerance >= 0) m.undercarriage.soil_memory_tolerance = tolerance;
+  return m;
+}
+
+std::vector<double> NumberList(const char* env, std::vector<double> fallback) {
+  const char* f = std::getenv(env);
+  if (f == nullptr) return fallback;
+  std::vector<double> out;
+  std::stringstream in(f);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(std::atof(item.c_str()));
+  return out;
 }
 
 Scenario PaperCase(int table, const ExcavatorModel& m, const std::string& drive, double duration) {
@@ -55,12 +75,15 @@ Scenario PaperCase(int table, const ExcavatorModel& m, const std::string& drive,
 struct Run {
   SimulationResult r;
   double max_pitch = 0;
+  double cpu = 0;  // process CPU time of the run [s] (one thread)
 };
 
 Run RunCase(const ExcavatorModel& m, const Scenario& sc, bool lock = false) {
+  const std::clock_t c0 = std::clock();
   ExcavatorSystem sys(m, sc);
   if (lock) sys.lockUndercarriage();
-  Run out{Simulate(sys), 0.0};
+  Run out{Simulate(sys), 0.0, 0.0};
+  out.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   for (const TruthRecord& x : out.r.records) out.max_pitch = std::max(out.max_pitch, std::abs(x.pitch));
   return out;
 }
@@ -138,23 +161,49 @@ int RigidStudy(const std::string& drive, double duration) {
   return 0;
 }
 
-int SoilStudy(const std::string& drive, const std::string& soil) {
+int SoilStudy(const std::string& drive, const std::string& soil, const std::string& memory) {
   const std::string ground = "{type: soil, name: " + soil +
                              ", damping: 20.0, friction: {model: bristle, damping_time: 0.005}}";
-  const int sections[] = {8, 16, 32, 64, 128, 256};
-  std::cout << fmt::format("soil {}, {} drive\n", soil, drive);
-  std::cout << "| table | sections | tip [s] | max CoP diff vs 256 [mm] | steps | wall [s] |\n"
-               "|---|---|---|---|---|---|\n";
+  struct Config {
+    int sections;
+    double tol, max_step;
+  };
+  std::vector<Config> configs;
+  if (memory == "nodes") {
+    for (double n : NumberList("CONTACT_STUDY_SECTIONS", {8, 16, 32, 64, 128, 256})) {
+      configs.push_back({static_cast<int>(n), -1, 0});
+    }
+  } else {
+    for (double n : NumberList("CONTACT_STUDY_SECTIONS", {1})) {
+      for (double t : NumberList("CONTACT_STUDY_TOLS", {1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 0})) {
+        for (double h : NumberList("CONTACT_STUDY_MAX_STEPS", {0})) {
+          configs.push_back({static_cast<int>(n), t, h});
+        }
+      }
+    }
+    const double ref_step = NumberList("CONTACT_STUDY_REF_MAX_STEP", {2e-4})[0];  // 0: no cap
+    configs.push_back({16, 0, ref_step});
+  }
+  std::cout << fmt::format("soil {}, {} drive, {} memory; the last row is the reference\n", soil,
+                           drive, memory);
+  std::cout << "| table | sections | tolerance [m] | max step [s] | tip [s] | max CoP diff vs ref [mm] | "
+               "steps | CPU [s] | wall [s] |\n|---|---|---|---|---|---|---|---|---|\n";
   for (int table : {3, 4}) {
     std::vector<Run> runs;
-    for (int n : sections) {
-      const ExcavatorModel m = ModelWithGround(ground, n);
+    for (const Config& c : configs) {
+      ExcavatorModel m = ModelWithGround(ground, c.sections, memory, c.tol);
+      m.undercarriage.soil_memory_max_step = c.max_step;  // the envelope's step cap; 0: none
       runs.push_back(RunCase(m, PaperCase(table, m, drive, 0)));
     }
     for (std::size_t k = 0; k < runs.size(); ++k) {
-      std::cout << fmt::format("| T{} | {} | {} | {:.3f} | {} | {:.1f} |\n", table, sections[k],
-                               Tip(runs[k]), 1e3 * MaxCopDiff(runs[k].r, runs.back().r),
-                               runs[k].r.stats.steps_taken, runs[k].r.stats.wall_seconds);
+      const Config& c = configs[k];
+      std::cout << fmt::format("| T{} | {} | {} | {} | {} | {:.4f} | {} | {:.2f} | {:.1f} |\n", table,
+                               c.sections, c.tol < 0 ? "-" : fmt::format("{:g}", c.tol),
+                               c.max_step > 0 ? fmt::format("{:g}", c.max_step) : "-", Tip(runs[k]),
+                               1e3 * MaxCopDiff(runs[k].r, runs.back().r),
+                               runs[k].r.stats.steps_taken, runs[k].cpu,
+                               runs[k].r.stats.wall_seconds);
+      std::cout.flush();
     }
   }
   return 0;
@@ -166,7 +215,9 @@ int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "soil";
   const std::string drive = argc > 2 ? argv[2] : "kinematic";
   if (what == "rigid") return RigidStudy(drive, argc > 3 ? std::atof(argv[3]) : 3.0);
-  if (what == "soil") return SoilStudy(drive, argc > 3 ? argv[3] : "lete_sand");
+  if (what == "soil") {
+    return SoilStudy(drive, argc > 3 ? argv[3] : "lete_sand", argc > 4 ? argv[4] : "envelope");
+  }
   std::cerr << "usage: contact_convergence rigid|soil [kinematic|hydraulic] [duration|soil]\n";
   return 2;
 }

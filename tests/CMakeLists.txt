@@ -53,7 +53,8 @@ tiplab_add_test(dynamics_unit_tests quick
   dynamics/tip_events_test.cpp
   dynamics/scenario_checks_test.cpp
   dynamics/loads_test.cpp
-  dynamics/track_contact_test.cpp)
+  dynamics/track_contact_test.cpp
+  dynamics/soil_memory_test.cpp)
 # The estimators link without Simbody (and without dynamics/): only their layer, the sensors'
 # noise that makes the test streams, and the model loader.
 set(estimation_test_libs tiplab_estimation tiplab_sensors tiplab_model_loader)

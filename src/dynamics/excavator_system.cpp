@@ -80,8 +80,13 @@ class AngleMotion final : public SimTK::Motion::Custom::Implementation {
 }  // namespace
 
 // The track contact as one force element on U, with the contact's continuous states (soil
-// memory, friction bristles) as z. The wrench computed for the force is kept in a cache entry so
-// that the state rates (realizeAcceleration) reuse it.
+// memory "nodes", friction bristles) as z. The wrench computed for the force is kept in a cache
+// entry so that the state rates (realizeAcceleration) reuse it. The envelope soil memory is an
+// auto-update discrete variable: realizeAcceleration puts max(d_max, d) into its update value,
+// which the integrator swaps in when it accepts the step (Simbody integrators do at the start
+// of each step, from the accepted state; a rejected trial never reaches the variable). The
+// swap changes no result at the accepted state (the plastic law is continuous at d = d_max:
+// where d > d_max, the virgin and the raised elastic branch give the same pressure).
 class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Implementation {
  public:
   ContactForceImpl(const ExcavatorSystem& sys, const SimTK::GeneralForceSubsystem& forces)
@@ -90,6 +95,11 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
   void realizeTopology(State& s) const override {
     const int n = sys_.contact().stateCount();
     if (n > 0) z0_ = forces_.allocateZ(s, SimTK::Vector(n, 0.0));
+    if (sys_.contact().envelopeMemory()) {
+      dv_ = forces_.allocateAutoUpdateDiscreteVariable(
+          s, SimTK::Stage::Dynamics, new SimTK::Value<TrackContact::Envelopes>(),
+          SimTK::Stage::Position);
+    }
     cache_ = forces_.allocateCacheEntry(s, SimTK::Stage::Dynamics,
                                         new SimTK::Value<ContactWrench>());
   }
@@ -102,10 +112,19 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
     if (sys_.contact().stateCount() == 0) return nullptr;
     return &forces_.updZ(s)[z0_];
   }
+  const TrackContact::Envelopes* envelopes(const State& s) const {
+    if (!sys_.contact().envelopeMemory()) return nullptr;
+    return &SimTK::Value<TrackContact::Envelopes>::downcast(forces_.getDiscreteVariable(s, dv_)).get();
+  }
+  TrackContact::Envelopes* updEnvelopes(State& s) const {
+    if (!sys_.contact().envelopeMemory()) return nullptr;
+    return &SimTK::Value<TrackContact::Envelopes>::updDowncast(forces_.updDiscreteVariable(s, dv_)).upd();
+  }
 
   void calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
-    const ContactWrench w = sys_.contact().calcWrench(sys_.undercarriageMotion(s), states(s));
+    const ContactWrench w =
+        sys_.contact().calcWrench(sys_.undercarriageMotion(s), states(s), envelopes(s));
     SimTK::Value<ContactWrench>::updDowncast(forces_.updCacheEntry(s, cache_)) = w;
     const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
     body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(
@@ -113,6 +132,13 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
   }
 
   void realizeAcceleration(const State& s) const override {
+    if (const TrackContact::Envelopes* env = envelopes(s)) {
+      TrackContact::Envelopes& next = SimTK::Value<TrackContact::Envelopes>::updDowncast(
+                                          forces_.updDiscreteVarUpdateValue(s, dv_)).upd();
+      next = *env;
+      sys_.contact().raiseEnvelopes(sys_.undercarriageMotion(s), &next);
+      forces_.markDiscreteVarUpdateValueRealized(s, dv_);
+    }
     const int n = sys_.contact().stateCount();
     if (n == 0) return;
     const ContactWrench& w = SimTK::Value<ContactWrench>::downcast(forces_.getCacheEntry(s, cache_));
@@ -121,7 +147,7 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
   }
 
   SimTK::Real calcPotentialEnergy(const State& s) const override {
-    return sys_.contact().calcEnergy(sys_.undercarriageMotion(s), states(s));
+    return sys_.contact().calcEnergy(sys_.undercarriageMotion(s), states(s), envelopes(s));
   }
 
   bool dependsOnlyOnPositions() const override { return false; }
@@ -130,6 +156,7 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
   const ExcavatorSystem& sys_;
   const SimTK::GeneralForceSubsystem& forces_;
   mutable SimTK::ZIndex z0_;
+  mutable SimTK::DiscreteVariableIndex dv_;
   mutable SimTK::CacheEntryIndex cache_;
 };
 
@@ -330,6 +357,9 @@ void ExcavatorSystem::assemble() {
   system_.project(s, 1e-12);
   // Soil memory starts at the initial sinkage (the machine was set down there), bristles relaxed.
   if (double* z = contact_force_->updStates(s)) contact_->initialStates(undercarriageMotion(s), z);
+  if (TrackContact::Envelopes* env = contact_force_->updEnvelopes(s)) {
+    *env = contact_->initialEnvelopes(undercarriageMotion(s));
+  }
   system_.realize(s, SimTK::Stage::Acceleration);
   initial_ = s;
 }
@@ -357,11 +387,11 @@ const double* ExcavatorSystem::contactStates(const State& s) const {
 }
 
 ContactWrench ExcavatorSystem::calcContactWrench(const State& s) const {
-  return contact_->calcWrench(undercarriageMotion(s), contactStates(s));
+  return contact_->calcWrench(undercarriageMotion(s), contactStates(s), contact_force_->envelopes(s));
 }
 
 ContactReadout ExcavatorSystem::contactReadout(const State& s) const {
-  return contact_->readout(undercarriageMotion(s), contactStates(s));
+  return contact_->readout(undercarriageMotion(s), contactStates(s), contact_force_->envelopes(s));
 }
 
 std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) const {

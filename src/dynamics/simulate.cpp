@@ -39,7 +39,13 @@ class SimbodyStepper final : public Stepper {
     if (is.max_steps > 0) integ_->setInternalStepLimit(static_cast<int>(is.max_steps));
     integ_->setAccuracy(is.accuracy);
     integ_->setConstraintTolerance(is.constraint_tolerance);
-    if (is.max_step > 0) integ_->setMaximumStepSize(is.max_step);
+    // The envelope soil memory is raised at accepted step ends: its step cap, if smaller.
+    double max_step = is.max_step;
+    const double memory_step = sys.model().undercarriage.soil_memory_max_step;
+    if (sys.contact().envelopeMemory() && memory_step > 0) {
+      max_step = max_step > 0 ? std::min(max_step, memory_step) : memory_step;
+    }
+    if (max_step > 0) integ_->setMaximumStepSize(max_step);
     if (is.min_step > 0) integ_->setMinimumStepSize(is.min_step);
     integ_->setAllowInterpolation(true);
     integ_->setProjectInterpolatedStates(true);
@@ -119,6 +125,13 @@ class CvodeStepper final : public Stepper {
 
 std::unique_ptr<Stepper> MakeStepper(const ExcavatorSystem& sys) {
   if (sys.scenario().integrator.method == IntegratorMethod::kCvode) {
+    // The isolated CVODE steps internally without the accepted-step hook that updates the
+    // envelope soil memory (an auto-update discrete variable): it would never be raised.
+    if (sys.contact().envelopeMemory()) {
+      throw std::runtime_error(
+          "the cvode integrator does not update the envelope soil memory: use rk_merson or "
+          "cpodes, or undercarriage.soil_memory: nodes");
+    }
     return std::make_unique<CvodeStepper>(sys);
   }
   return std::make_unique<SimbodyStepper>(sys);

@@ -18,6 +18,7 @@ target_sources(tiplab_dynamics PRIVATE
   dynamics/scenario_loads.cpp
   dynamics/servo_drive.cpp
   dynamics/simulate.cpp
+  dynamics/soil_memory.cpp
   dynamics/stroke_command.cpp
   dynamics/tip_load_force.cpp
   dynamics/track_contact.cpp

@@ -77,7 +77,8 @@ TrackContact::TrackContact(const Undercarriage& uc, const GroundParams& g,
                            const ContactSwitches& sw)
     : length_(uc.track_length), width_(uc.shoe_width), gauge_(uc.gauge),
       rows_(uc.contact_points_along), across_(uc.contact_points_across),
-      sections_(uc.contact_sections), patch_(uc.contact_formulation != "grid"), sw_(sw),
+      sections_(uc.contact_sections), patch_(uc.contact_formulation != "grid"),
+      envelope_(uc.soil_memory != "nodes"), memory_tol_(uc.soil_memory_tolerance), sw_(sw),
       law_(MakeContactLaw(g, sw)), friction_(g.friction) {
   // Trapezoidal grid (also the readout points of the patch): points on the rectangle's edges
   // carry half (corners a quarter) of an interior point's area.
@@ -174,7 +175,8 @@ int TrackContact::memoryPieces(int track, int seg, const double* mem, MemoryPiec
   return pieces;
 }
 
-double TrackContact::memoryAt(int track, double x, const double* mem) const {
+double TrackContact::memoryAt(int track, double x, const double* mem, const Envelopes* env) const {
+  if (env != nullptr) return (*env)[track].at(x);
   if (mem == nullptr) return 0.0;
   const int n = static_cast<int>(node_x_.size());
   const double u = (x - node_x_[0]) / (node_x_[n - 1] - node_x_[0]) * (n - 1);
@@ -189,7 +191,7 @@ double TrackContact::memoryAt(int track, double x, const double* mem) const {
 }
 
 TrackContact::Moments TrackContact::integratePatch(int track, const Affine& d, const Affine& dr,
-                                                   const double* mem) const {
+                                                   const double* mem, const Envelopes* env) const {
   Moments mo;
   const double yc = (track == 0 ? -0.5 : 0.5) * gauge_;
   const double y0 = yc - 0.5 * width_, y1 = yc + 0.5 * width_;
@@ -219,42 +221,49 @@ TrackContact::Moments TrackContact::integratePatch(int track, const Affine& d, c
     return p;
   };
   const double ku = law_->unloadingStiffness();
+  // A plastic law's pressure has a kink where loading turns into reloading (d = d_max) and
+  // where the elastic branch reaches zero: each piece of affine memory is split along both
+  // lines, so that every polygon integrated has a smooth integrand.
+  const auto add_piece = [&](const MemoryPiece& q) {
+    const Polygon p = loaded(q.a, q.b);
+    if (p.size() < 3) return;
+    // Virgin loading where d - d_max > 0 (both affine on the piece).
+    add(Clip(p, d.c0 - q.c0, d.cx - q.cx, d.cy, true), q.c0, q.cx);
+    // Elastic branch where d_max - d > 0, loaded while d - d_max + p(d_max) / K_u > 0; the
+    // last term is linear between the piece's ends (the error: its curvature over the piece).
+    const Polygon e = Clip(p, q.c0 - d.c0, q.cx - d.cx, -d.cy);
+    if (e.size() < 3) return;
+    const double ma = q.c0 + q.cx * q.a, mb = q.c0 + q.cx * q.b;
+    const double la = law_->pressure(ma, 0.0, ma) / ku, lb = law_->pressure(mb, 0.0, mb) / ku;
+    const double ls = (lb - la) / (q.b - q.a);
+    add(Clip(e, d.c0 - q.c0 + la - ls * q.a, d.cx - q.cx + ls, d.cy), q.c0, q.cx);
+  };
+  const bool plastic = (mem != nullptr || env != nullptr) && ku > 0;
   for (int j = 0; j < sections_; ++j) {
     const double x0 = -0.5 * length_ + length_ * j / sections_;
     const double x1 = -0.5 * length_ + length_ * (j + 1) / sections_;
-    if (mem == nullptr || !(ku > 0)) {
+    if (!plastic) {
       add(loaded(x0, x1), 0.0, 0.0);
-      continue;
-    }
-    // A plastic law's pressure has a kink where loading turns into reloading (d = d_max) and
-    // where the elastic branch reaches zero: each piece of affine memory is split along both
-    // lines, so that every polygon integrated has a smooth integrand.
-    MemoryPiece piece[kMaxPieces];
-    const int pieces = memoryPieces(track, j, mem, piece);
-    for (int i = 0; i < pieces; ++i) {
-      const MemoryPiece& q = piece[i];
-      const Polygon p = loaded(q.a, q.b);
-      if (p.size() < 3) continue;
-      // Virgin loading where d - d_max > 0 (both affine on the piece).
-      add(Clip(p, d.c0 - q.c0, d.cx - q.cx, d.cy, true), q.c0, q.cx);
-      // Elastic branch where d_max - d > 0, loaded while d - d_max + p(d_max) / K_u > 0; the
-      // last term is linear between the piece's ends (the error: its curvature over the piece).
-      const Polygon e = Clip(p, q.c0 - d.c0, q.cx - d.cx, -d.cy);
-      if (e.size() < 3) continue;
-      const double ma = q.c0 + q.cx * q.a, mb = q.c0 + q.cx * q.b;
-      const double la = law_->pressure(ma, 0.0, ma) / ku, lb = law_->pressure(mb, 0.0, mb) / ku;
-      const double ls = (lb - la) / (q.b - q.a);
-      add(Clip(e, d.c0 - q.c0 + la - ls * q.a, d.cx - q.cx + ls, d.cy), q.c0, q.cx);
+    } else if (env != nullptr) {
+      // The envelope's facets within the section, each one affine piece.
+      for (const SoilMemory::Facet& f : (*env)[track].facets()) {
+        const double a = std::max(f.a, x0), b = std::min(f.b, x1);
+        if (b > a) add_piece(MemoryPiece{a, b, f.c0, f.cx});
+      }
+    } else {
+      MemoryPiece piece[kMaxPieces];
+      const int pieces = memoryPieces(track, j, mem, piece);
+      for (int i = 0; i < pieces; ++i) add_piece(piece[i]);
     }
   }
   return mo;
 }
 
 TrackContact::Moments TrackContact::sumGrid(int track, const Affine& d, const Affine& dr,
-                                            const double* mem) const {
+                                            const double* mem, const Envelopes* env) const {
   Moments mo;
   for (const GridPoint& g : grid_[track]) {
-    const double pr = law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(track, g.x, mem));
+    const double pr = law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(track, g.x, mem, env));
     if (!(pr > 0)) continue;
     mo.p += pr * g.area;
     mo.px += pr * g.area * g.x;
@@ -266,14 +275,16 @@ TrackContact::Moments TrackContact::sumGrid(int track, const Affine& d, const Af
   return mo;
 }
 
-ContactWrench TrackContact::calcWrench(const UndercarriageMotion& m, const double* z) const {
+ContactWrench TrackContact::calcWrench(const UndercarriageMotion& m, const double* z,
+                                       const Envelopes* envelopes) const {
   Affine d, dr;
   sinkageFields(m, &d, &dr);
   const double* mem = memoryCount() > 0 ? z : nullptr;
+  const Envelopes* env = envelopeMemory() ? envelopes : nullptr;
   const double* bristle = frictionCount() > 0 ? z + memoryCount() : nullptr;
   ContactWrench w;
   for (int k = 0; k < 2; ++k) {
-    const Moments mo = patch_ ? integratePatch(k, d, dr, mem) : sumGrid(k, d, dr, mem);
+    const Moments mo = patch_ ? integratePatch(k, d, dr, mem, env) : sumGrid(k, d, dr, mem, env);
     TrackLoad& t = w.track[k];
     t.normal = mo.p;
     t.cop_U = mo.p > 0 ? Eigen::Vector2d(mo.px / mo.p, mo.py / mo.p)
@@ -332,10 +343,31 @@ void TrackContact::initialStates(const UndercarriageMotion& m, double* z) const 
   for (int i = 0; i < frictionCount(); ++i) z[memoryCount() + i] = 0.0;
 }
 
-double TrackContact::calcEnergy(const UndercarriageMotion& m, const double* z) const {
+TrackContact::Envelopes TrackContact::initialEnvelopes(const UndercarriageMotion& m) const {
+  Affine d, dr;
+  sinkageFields(m, &d, &dr);
+  Envelopes env;
+  for (int k = 0; k < 2; ++k) {
+    const double yc = (k == 0 ? -0.5 : 0.5) * gauge_;
+    env[k] = SoilMemory(-0.5 * length_, 0.5 * length_, memory_tol_, d.c0 + d.cy * yc, d.cx);
+  }
+  return env;
+}
+
+void TrackContact::raiseEnvelopes(const UndercarriageMotion& m, Envelopes* env) const {
+  Affine d, dr;
+  sinkageFields(m, &d, &dr);
+  for (int k = 0; k < 2; ++k) {
+    const double yc = (k == 0 ? -0.5 : 0.5) * gauge_;
+    (*env)[k].raise(d.c0 + d.cy * yc, d.cx);  // the centre line's profile d(x, yc)
+  }
+}
+
+double TrackContact::calcEnergy(const UndercarriageMotion& m, const double* z,
+                                const Envelopes* env) const {
   double e = 0;
   if (z != nullptr && frictionCount() > 0) {
-    const ContactWrench w = calcWrench(m, z);
+    const ContactWrench w = calcWrench(m, z, env);
     for (int k = 0; k < 2; ++k) {
       const double* b = z + memoryCount() + 2 * k;
       e += friction_.capacity(w.track[k].normal, w.track[k].loaded_area) *
@@ -366,15 +398,17 @@ double TrackContact::calcEnergy(const UndercarriageMotion& m, const double* z) c
   return e;
 }
 
-ContactReadout TrackContact::readout(const UndercarriageMotion& m, const double* z) const {
+ContactReadout TrackContact::readout(const UndercarriageMotion& m, const double* z,
+                                     const Envelopes* envelopes) const {
   Affine d, dr;
   sinkageFields(m, &d, &dr);
   const double* mem = memoryCount() > 0 ? z : nullptr;
+  const Envelopes* env = envelopeMemory() ? envelopes : nullptr;
   ContactReadout out;
   for (int k = 0; k < 2; ++k) {
     for (std::size_t i = 0; i < grid_[k].size(); ++i) {
       const GridPoint& g = grid_[k][i];
-      const double p = law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(k, g.x, mem));
+      const double p = law_->pressure(d.at(g.x, g.y), dr.at(g.x, g.y), memoryAt(k, g.x, mem, env));
       out.point_normal.push_back(p * g.area);
       if (!(p > 0)) continue;
       ++out.points_in_contact;

@@ -17,12 +17,21 @@
 //     the sections (docs/ground-truth.md).
 //   grid: the pressure sampled at the contact_points_along x contact_points_across points of
 //     a trapezoidal grid per track, each carrying its tributary area (the earlier model).
-// Soil memory (plastic laws): the largest sinkage d_max at nodes fixed on the track centre line
-//   (patch: the section ends; grid: the rows), between nodes the convex reconstruction of
-//   memoryPieces (exact for a rut with one kink per segment); the track is assumed not
-//   to travel over the ground (the machine works in place). States d_max' = max(d', 0) while
-//   d >= d_max, else 0; stored in units of kMemoryScale (1 um) so that the integrator controls
-//   them to its accuracy times 1 um (an error e in d_max is an error K_u e in the pressure).
+// Soil memory (plastic laws), undercarriage.soil_memory; the track is assumed not to travel
+//   over the ground (the machine works in place), and the memory is taken along the track's
+//   centre line (a function of x only):
+//   envelope (default): the largest sinkage d_max(x) is the upper envelope of the affine
+//     profiles the track has pressed in, kept exactly (SoilMemory: convex, piecewise linear)
+//     and raised by max(d_max, d) at the end of each accepted integrator step (a Simbody
+//     auto-update discrete variable, dynamics/excavator_system.cpp). No continuous states; the
+//     virgin branch uses the current sinkage, so the only error is a peak of d between two step
+//     ends, and the merging of facets below soil_memory_tolerance. The patch is split at the
+//     facets' ends (and within each section as below).
+//   nodes: d_max at nodes fixed on the centre line (patch: the section ends; grid: the rows),
+//     between nodes the convex reconstruction of memoryPieces (exact for a rut with one kink
+//     per segment). States d_max' = max(d', 0) while d >= d_max, else 0; stored in units of
+//     kMemoryScale (1 um) so that the integrator controls them to its accuracy times 1 um (an
+//     error e in d_max is an error K_u e in the pressure).
 // Friction: one TrackFriction per track (dynamics/track_friction.h), acting at the track's
 //   centre of pressure.
 #pragma once
@@ -34,6 +43,7 @@
 #include <Eigen/Dense>
 
 #include "dynamics/contact_law.h"
+#include "dynamics/soil_memory.h"
 #include "dynamics/track_friction.h"
 #include "model/excavator_model.h"
 
@@ -86,24 +96,38 @@ class TrackContact {
   TrackContact(const Undercarriage& uc, const GroundParams& g, const ContactSwitches& sw);
 
   static constexpr double kMemoryScale = 1e-6;  // [m] per unit of a memory state
-  // Continuous states: soil memory d_max per node [kMemoryScale], then 2 bristle deflections
-  // per track [m].
-  int memoryCount() const { return law_->hasMemory() ? 2 * static_cast<int>(node_x_.size()) : 0; }
+  // The envelope memory of both tracks (0 right, 1 left).
+  using Envelopes = std::array<SoilMemory, 2>;
+  // True when the soil memory is the envelope (not continuous states).
+  bool envelopeMemory() const { return law_->hasMemory() && envelope_; }
+  // Continuous states: soil memory d_max per node [kMemoryScale] ("nodes" memory only), then 2
+  // bristle deflections per track [m].
+  int memoryCount() const {
+    return law_->hasMemory() && !envelope_ ? 2 * static_cast<int>(node_x_.size()) : 0;
+  }
   int frictionCount() const { return sw_.friction ? 2 * friction_.statesPerTrack() : 0; }
   int stateCount() const { return memoryCount() + frictionCount(); }
 
-  // The wrench at a motion; z: stateCount() states (memory, then friction).
-  ContactWrench calcWrench(const UndercarriageMotion& m, const double* z) const;
+  // The wrench at a motion; z: stateCount() states (memory, then friction); env: the envelope
+  // memory when envelopeMemory() (nullptr: virgin ground).
+  ContactWrench calcWrench(const UndercarriageMotion& m, const double* z,
+                           const Envelopes* env = nullptr) const;
   // State rates for a wrench calcWrench gave at the same motion and states.
   void calcRates(const UndercarriageMotion& m, const ContactWrench& w, const double* z,
                  double* zdot) const;
   // Initial states at a pose: memories at the present sinkage, bristles relaxed.
   void initialStates(const UndercarriageMotion& m, double* z) const;
+  // Envelope memory at a pose: the present sinkage profile of each track's centre line.
+  Envelopes initialEnvelopes(const UndercarriageMotion& m) const;
+  // d_max = max(d_max, d) with the sinkage profiles at a motion (an accepted step's end).
+  void raiseEnvelopes(const UndercarriageMotion& m, Envelopes* env) const;
   // Elastic energy stored in the ground [J] (laws with memory: 0), plus that of the bristles,
   // capacity |z|^2 / (2 s0) per track when z is given (not a potential: the capacity follows
   // the normal load, so loading a deflected bristle adds energy without work).
-  double calcEnergy(const UndercarriageMotion& m, const double* z = nullptr) const;
-  ContactReadout readout(const UndercarriageMotion& m, const double* z) const;
+  double calcEnergy(const UndercarriageMotion& m, const double* z = nullptr,
+                    const Envelopes* env = nullptr) const;
+  ContactReadout readout(const UndercarriageMotion& m, const double* z,
+                         const Envelopes* env = nullptr) const;
 
   const std::vector<ReadoutPoint>& readoutPoints() const { return readout_points_; }
   const ContactLaw& law() const { return *law_; }
@@ -128,13 +152,19 @@ class TrackContact {
   };
   static constexpr int kMaxPieces = 4;
   int memoryPieces(int track, int seg, const double* memory, MemoryPiece* out) const;
-  double memoryAt(int track, double x, const double* memory) const;
-  Moments integratePatch(int track, const Affine& d, const Affine& dr, const double* mem) const;
-  Moments sumGrid(int track, const Affine& d, const Affine& dr, const double* mem) const;
+  // The memory at x of either kind (node states `memory` or the envelope `env`; both null:
+  // virgin ground, 0).
+  double memoryAt(int track, double x, const double* memory, const Envelopes* env) const;
+  Moments integratePatch(int track, const Affine& d, const Affine& dr, const double* mem,
+                         const Envelopes* env) const;
+  Moments sumGrid(int track, const Affine& d, const Affine& dr, const double* mem,
+                  const Envelopes* env) const;
 
   double length_, width_, gauge_;
   int rows_, across_, sections_;
   bool patch_;
+  bool envelope_;     // soil_memory: envelope
+  double memory_tol_;  // soil_memory_tolerance [m]
   ContactSwitches sw_;
   std::unique_ptr<ContactLaw> law_;
   TrackFriction friction_;

@@ -100,7 +100,16 @@ struct Undercarriage {
   // How the contact pressure becomes a wrench (src/dynamics/track_contact.h): "patch" integrates
   // it over each track's loaded patch; "grid" samples it at the grid points above.
   std::string contact_formulation = "patch";
-  int contact_sections = 1;  // patch: sections per track along x (quadrature, soil memory)
+  int contact_sections = 1;  // patch: sections per track along x (quadrature; "nodes" memory)
+  // Plastic soils' memory (src/dynamics/track_contact.h): "envelope" keeps the exact envelope
+  // of the pressed sinkage profiles, updated at the integrator's accepted steps, its facets
+  // merged below soil_memory_tolerance [m]; "nodes" keeps d_max at the section ends as
+  // continuous states (the earlier model).
+  std::string soil_memory = "envelope";
+  double soil_memory_tolerance = 0.0;
+  // envelope: the integrator's steps are capped at this [s] (the memory is raised at step ends,
+  // so a peak of the sinkage between two ends is missed); 0: no cap.
+  double soil_memory_max_step = 1e-3;
 };
 
 struct Swing {

@@ -258,6 +258,18 @@ ExcavatorModel ReadModel(const YamlValue& root) {
   if (uc.map().has("contact_sections")) {
     m.undercarriage.contact_sections = uc.count("contact_sections", 1, 1000);
   }
+  if (uc.map().has("soil_memory")) {
+    uc.mark("soil_memory");
+    m.undercarriage.soil_memory = uc.map().getChoice("soil_memory", {"envelope", "nodes"});
+  }
+  if (uc.map().has("soil_memory_tolerance")) {
+    // [m]; above 1 mm it would exceed the soils' elastic rebound (tens of um) many times.
+    m.undercarriage.soil_memory_tolerance = uc.range("soil_memory_tolerance", 0.0, 1e-3);
+  }
+  if (uc.map().has("soil_memory_max_step")) {
+    // [s]; 0: no cap; above 0.1 s it would not cap the paper cases' steps at all.
+    m.undercarriage.soil_memory_max_step = uc.range("soil_memory_max_step", 0.0, 0.1);
+  }
   uc.finish();
 
   const Section sw = top.sub("swing");

@@ -140,6 +140,37 @@ double CreepSpeed(const SimulationResult& r) {
   return (last.u_origin_W - first->u_origin_W).norm() / (last.t - first->t);
 }
 
+// Table 4 in the kinematic drive on LETE sand (plastic, bristle friction): the default soil
+// memory (the exact envelope of the pressed profiles, 1 section) against a refined run (4
+// sections of quadrature, the step capped at 0.5 ms so that a peak of the sinkage between two
+// step ends is resolved): within the 0.1 mm of CoP and 1 ms of tip time. A merging
+// tolerance of 1 um is farther from the refined run than the exact envelope (the tolerance
+// converges to it), and the earlier node memory at 16 sections is far off (the test tells the
+// formulations apart).
+TEST(ContactBehaviour, SoilMemoryEnvelopeIsTheRefinedLimitOnAPaperCase) {
+  const char* const sand =
+      "{type: soil, name: lete_sand, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}";
+  const auto run = [&](int sections, const std::string& memory, double tol, double max_step) {
+    ExcavatorModel m = PaperWith(sand, "patch", 20, sections);
+    m.undercarriage.soil_memory = memory;
+    m.undercarriage.soil_memory_tolerance = tol;
+    Scenario sc = testing::ParseScenario(Table4Kinematic(), m);
+    sc.integrator.max_step = max_step;
+    const ExcavatorSystem sys(m, sc);
+    return Simulate(sys);
+  };
+  const SimulationResult def = run(1, "envelope", 0.0, 0.0);
+  const SimulationResult ref = run(4, "envelope", 0.0, 5e-4);
+  const SimulationResult merged = run(1, "envelope", 1e-6, 0.0);
+  const SimulationResult nodes = run(16, "nodes", 0.0, 0.0);
+  for (const SimulationResult* r : {&def, &ref, &merged, &nodes}) ASSERT_TRUE(r->ok) << r->failure;
+  ASSERT_GT(ref.tipover_time, 0.0);
+  EXPECT_LT(MaxCopDifference(def, ref), 1e-4) << "the issue's 0.1 mm";
+  EXPECT_NEAR(def.tipover_time, ref.tipover_time, 1e-3 + 1e-9) << "the issue's 1 ms";
+  EXPECT_GT(MaxCopDifference(merged, ref), MaxCopDifference(def, ref));
+  EXPECT_GT(MaxCopDifference(nodes, ref), 10 * MaxCopDifference(def, ref));
+}
+
 // The machine holding still on a 10 deg slope (facing uphill; facing downhill the scale
 // machine's static CoP is within 10 mm of its front edge): the bristle friction holds it
 // (< 0.1 mm/s), the regularised law creeps at v_s F / sqrt(cap^2 - F^2), about 1.5 mm/s.

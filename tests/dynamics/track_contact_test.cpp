@@ -27,6 +27,13 @@ Undercarriage ScaleTracks(const std::string& formulation, int rows, int across, 
   return uc;
 }
 
+// The same with the soil memory at the section ends as continuous states (the "nodes" memory).
+Undercarriage NodeMemoryTracks(const std::string& formulation, int rows, int across, int sections) {
+  Undercarriage uc = ScaleTracks(formulation, rows, across, sections);
+  uc.soil_memory = "nodes";
+  return uc;
+}
+
 GroundParams Elastic(double k, double e, double c) {
   GroundParams g;
   g.type = GroundType::kElastic;
@@ -222,7 +229,7 @@ TEST(TrackContact, PlasticSoilReloadsOnTheElasticLine) {
   ContactSwitches sw;
   sw.damping = false;
   sw.friction = false;
-  const TrackContact c(ScaleTracks("patch", 20, 2, 4), g, sw);
+  const TrackContact c(NodeMemoryTracks("patch", 20, 2, 4), g, sw);
   ASSERT_EQ(c.stateCount(), 10);
   const double area = 2 * 0.2 * 0.04, d0 = 1e-3, d1 = 4e-3;
   // Sinkage path: d0 -> d1 (load), -> d1 - 5e-5 (unload), -> 1.5 d1 (reload past d1); each
@@ -284,7 +291,7 @@ TEST(TrackContact, PlasticRutWithAKinkMatchesAFineSumOfTheExactRut) {
   ContactSwitches sw;
   sw.damping = false;
   sw.friction = false;
-  const Undercarriage uc = ScaleTracks("patch", 20, 2, 8);
+  const Undercarriage uc = NodeMemoryTracks("patch", 20, 2, 8);
   const TrackContact c(uc, g, sw);
   const auto law = MakeContactLaw("plastic_soil", g, sw);
   const int nodes = 9;

@@ -525,6 +525,30 @@ TEST(ModelLoader, RejectsBadContactKeys) {
   EXPECT_THAT(ErrorOf(fr), At(FindLine(fr, {"ground:", "  friction:"}), "ground.friction.model", "unknown value 'sticky'.*"));
 }
 
+// The soil memory's keys (optional, after contact_sections): the kind by name, the merging
+// tolerance in [0, 1 mm], the step cap in [0, 0.1 s].
+TEST(ModelLoader, RejectsBadSoilMemoryKeys) {
+  const int line = FindLine(PaperText(), {"undercarriage:", "  contact_sections:"});
+  const auto with = [&](const std::string& extra) {
+    return ReplaceInLine(PaperText(), line, "contact_sections: 1", "contact_sections: 1\n  " + extra);
+  };
+  EXPECT_THAT(ErrorOf(with("soil_memory: rows")),
+              At(line + 1, "undercarriage.soil_memory", "unknown value 'rows'.*"));
+  EXPECT_THAT(ErrorOf(with("soil_memory_tolerance: -1.0e-6")),
+              At(line + 1, "undercarriage.soil_memory_tolerance", "must lie in \\[0, 0.001\\].*"));
+  EXPECT_THAT(ErrorOf(with("soil_memory_tolerance: .nan")),
+              At(line + 1, "undercarriage.soil_memory_tolerance", ".*"));
+  EXPECT_THAT(ErrorOf(with("soil_memory_tolerance: 0.01")),
+              At(line + 1, "undercarriage.soil_memory_tolerance", "must lie in \\[0, 0.001\\].*"));
+  EXPECT_THAT(ErrorOf(with("soil_memory_max_step: -1.0e-3")),
+              At(line + 1, "undercarriage.soil_memory_max_step", "must lie in \\[0, 0.1\\].*"));
+  const ExcavatorModel m = ParseModel(with("soil_memory: nodes\n  soil_memory_tolerance: 2.0e-7"), "m.yaml");
+  EXPECT_EQ(m.undercarriage.soil_memory, "nodes");
+  EXPECT_EQ(m.undercarriage.soil_memory_tolerance, 2e-7);
+  const ExcavatorModel d = ParseModel(PaperText(), "m.yaml");
+  EXPECT_EQ(d.undercarriage.soil_memory, "envelope");
+}
+
 TEST(ModelLoader, RejectsWrongKind) {
   const int line = FindLine(PaperText(), {"kind:"});
   const std::string text = ReplaceLine(PaperText(), line, "kind: experiment");
