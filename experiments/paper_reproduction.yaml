@@ -85,8 +85,8 @@ conditions:
           set: {scenario.commands.boom.frequency: 0.7, scenario.commands.arm.frequency: 0.7,
                 scenario.commands.bucket.frequency: 0.7,
                 scenario.posture.strokes: [0.002, 0.005, 0.020]}
-    - name: contact            # contact refinement: soil-memory sections along each track
-      values:                  # (exact for the elastic grounds whatever the count)
-        - {label: default, set: {model.undercarriage.contact_sections: 16}}
-        - {label: finer, set: {model.undercarriage.contact_sections: 64}}
+    - name: contact            # contact refinement of the soils: quadrature sections and the
+      values:                  # step cap of the soil memory (no effect on the elastic grounds)
+        - {label: default, set: {}}
+        - {label: finer, set: {model.undercarriage.contact_sections: 4, model.undercarriage.soil_memory_max_step: 5.0e-4}}
 outputs: {time_series: true, truth_series: true, paper_claims: true}

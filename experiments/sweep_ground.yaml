@@ -36,5 +36,5 @@ sweep:
     - {model.ground: {type: elastic, stiffness: 1.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}
     - {model.ground: {type: elastic, stiffness: 3.0e8, exponent: 1.0, damping: 20.0, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}
     - {model.ground: {type: rigid, friction: {model: bristle, coefficient: 0.6, stiction_length: 1.0e-4, damping_time: 0.005}}}
-    - {model.ground: {type: soil, name: lete_sand, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}, model.undercarriage.contact_sections: 64}
-    - {model.ground: {type: soil, name: clayey_loam, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}, model.undercarriage.contact_sections: 64}
+    - {model.ground: {type: soil, name: lete_sand, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}}
+    - {model.ground: {type: soil, name: clayey_loam, damping: 20.0, friction: {model: bristle, damping_time: 0.005}}}
