@@ -109,7 +109,7 @@ struct Undercarriage {
   double soil_memory_tolerance = 0.0;
   // envelope: the integrator's steps are capped at this [s] (the memory is raised at step ends,
   // so a peak of the sinkage between two ends is missed); 0: no cap.
-  double soil_memory_max_step = 1e-3;
+  double soil_memory_max_step = 0.0;
 };
 
 struct Swing {
