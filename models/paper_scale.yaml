@@ -41,6 +41,7 @@ undercarriage:
   contact_points_across: 2
   contact_formulation: patch  # pressure integrated over each track's loaded patch (converged)
   contact_sections: 1      # exact for a linear ground; soils: sections along x (docs/model.md)
+  soil_memory_max_step: 0.0  # soils: the memory's step cap [s], 0 none (docs/model.md)
 
 swing:
   axis_x: 0.0              # [assumption] swing axis over the centre of the support length

@@ -540,8 +540,9 @@ TEST(ModelLoader, RejectsBadSoilMemoryKeys) {
               At(line + 1, "undercarriage.soil_memory_tolerance", ".*"));
   EXPECT_THAT(ErrorOf(with("soil_memory_tolerance: 0.01")),
               At(line + 1, "undercarriage.soil_memory_tolerance", "must lie in \\[0, 0.001\\].*"));
-  EXPECT_THAT(ErrorOf(with("soil_memory_max_step: -1.0e-3")),
-              At(line + 1, "undercarriage.soil_memory_max_step", "must lie in \\[0, 0.1\\].*"));
+  const int ms = FindLine(PaperText(), {"undercarriage:", "  soil_memory_max_step:"});
+  EXPECT_THAT(ErrorOf(ReplaceInLine(PaperText(), ms, "soil_memory_max_step: 0.0", "soil_memory_max_step: -1.0e-3")),
+              At(ms, "undercarriage.soil_memory_max_step", "must lie in \\[0, 0.1\\].*"));
   const ExcavatorModel m = ParseModel(with("soil_memory: nodes\n  soil_memory_tolerance: 2.0e-7"), "m.yaml");
   EXPECT_EQ(m.undercarriage.soil_memory, "nodes");
   EXPECT_EQ(m.undercarriage.soil_memory_tolerance, 2e-7);
