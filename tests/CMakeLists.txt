@@ -41,12 +41,16 @@ add_dependencies(model_tests tiplab_cli)
 tiplab_add_test(model_fuzz_tests quick
   model/model_fuzz_test.cpp)
 tiplab_add_test(dynamics_tests full
+  dynamics/closed_form_cop_test.cpp
   dynamics/contact_behaviour_test.cpp
   dynamics/ground_truth_test.cpp
   dynamics/simulation_behaviour_test.cpp)
 # External loads in the ground truth against statics (docs/loads.md); about 13 s.
 tiplab_add_test(loads_truth_tests full
   dynamics/loads_truth_test.cpp)
+# The closed-form bucket linkage against the constraint version (about 1 s).
+tiplab_add_test(linkage_form_tests quick
+  dynamics/closed_form_linkage_test.cpp)
 tiplab_add_test(dynamics_unit_tests quick
   dynamics/hydraulic_cylinder_test.cpp
   dynamics/stroke_command_test.cpp

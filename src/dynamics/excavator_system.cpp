@@ -216,6 +216,12 @@ void ExcavatorSystem::buildBodies() {
   MobilizedBody::Pin link = pin(rocker, s3(p.rocker_pivot), p.rocker_link, model_.link);
   bodies_ = {u, s, boom, arm, bucket, rocker, link};
 
+  // The closed form (model key mechanism.bucket_linkage) prescribes the bucket and the link
+  // from the rocker (buildDrives) and needs no constraint.
+  if (model_.bucket_linkage == BucketLinkageForm::kClosedForm) {
+    SimTK::Force::UniformGravity(forces_, matter_, gravity_);
+    return;
+  }
   // Close the bucket loop at D1: the link's D1 stays on the bucket's line through D1 normal to
   // the side plane (two planes, two equations; the pins already fix the other four).
   const Vec3 d1_bucket = s3(p.link_bucket) - s3(p.bucket_pivot);
@@ -276,6 +282,13 @@ void ExcavatorSystem::buildDrives() {
   }
 
   drive_ = MakeDrive(scenario_.drive, DriveSetup{model_, scenario_, *kin_, holdingForces()});
+  const bool closed_form = model_.bucket_linkage == BucketLinkageForm::kClosedForm;
+  if (closed_form && drive_->action() != CylinderDrive::Action::kMotion) {
+    throw InputError(model_.locationOf("mechanism.bucket_linkage"), "mechanism.bucket_linkage",
+                     "closed_form needs a drive that prescribes the rocker's angle (kinematic); "
+                     "drive '" + std::string(scenario_.drive.name()) + "' moves the bucket loop by forces and "
+                     "needs bucket_linkage: constraints");
+  }
   switch (drive_->action()) {
     case CylinderDrive::Action::kNone:
       return;
@@ -291,6 +304,7 @@ void ExcavatorSystem::buildDrives() {
               *q = j.q, *qd = j.qd, *qdd = j.qdd;
             }));
       }
+      if (closed_form) addClosedFormLinkage();
       return;
     }
     case CylinderDrive::Action::kForce: {
@@ -309,6 +323,37 @@ void ExcavatorSystem::buildDrives() {
       return;
     }
   }
+}
+
+void ExcavatorSystem::addClosedFormLinkage() {
+  // The rocker's prescribed angle theta(t) (drive input 2) fixes the four-bar: the bucket's
+  // angle phi(theta) about C4 and the link's orientation psi(theta) in the arm frame, with the
+  // derivatives d/dtheta of BucketLinkage::fromRocker. Simbody's link coordinate is relative to
+  // the rocker (q_link = psi - theta). Chain rule: x' = x_1 thetad,
+  // x'' = x_1 thetadd + x_2 thetad^2.
+  const CylinderDrive* drive = drive_.get();
+  const BucketLinkage* linkage = &kin_->linkage();
+  const auto follow = [drive, linkage](bool bucket) {
+    return [drive, linkage, bucket](double t, double* q, double* qd, double* qdd) {
+      const JointSample r = drive->prescribedJoint(2, t);
+      const auto pose = linkage->fromRocker(r.q);
+      if (!pose.ok()) {
+        std::ostringstream os;
+        os << "closed-form bucket linkage: at t = " << t << " s: " << pose.reason;
+        throw std::runtime_error(os.str());
+      }
+      const LinkagePose& p = pose.value;
+      const double x = bucket ? p.bucket : p.link - p.rocker;
+      const double x1 = bucket ? p.bucket_d1 : p.link_d1 - 1.0;
+      const double x2 = bucket ? p.bucket_d2 : p.link_d2;
+      *q = x;
+      *qd = x1 * r.qd;
+      *qdd = x1 * r.qdd + x2 * r.qd * r.qd;
+    };
+  };
+  SimTK::Motion::Custom(bodies_[static_cast<int>(BodyIndex::kBucket)], new AngleMotion(follow(true)));
+  SimTK::Motion::Custom(bodies_[static_cast<int>(BodyIndex::kConnectingLink)],
+                        new AngleMotion(follow(false)));
 }
 
 void ExcavatorSystem::assemble() {
@@ -385,7 +430,20 @@ std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) co
       // The motion's generalised force tau does the cylinder's virtual work: F dL = tau dq.
       const BodyIndex driven = i == 0 ? BodyIndex::kBoom : i == 1 ? BodyIndex::kArm : BodyIndex::kRocker;
       const int ui = body(driven).getFirstUIndex(s);
-      r.force = -motion_forces[ui] / l.d1;  // Simbody reports the multiplier with opposite sign
+      double tau = motion_forces[ui];
+      if (i == 2 && model_.bucket_linkage == BucketLinkageForm::kClosedForm) {
+        // The bucket and link motions carry part of the load: on the loop's one admissible
+        // direction (rocker 1, bucket phi_1, link coordinate psi_1 - 1) their generalised
+        // forces add to the rocker's, as the constraint forces do in the constraint version.
+        const auto p = kin_->linkage().fromRocker(j.q[3]);
+        const int ub = body(BodyIndex::kBucket).getFirstUIndex(s);
+        const int ul = body(BodyIndex::kConnectingLink).getFirstUIndex(s);
+        if (p.ok()) {
+          tau += p.value.bucket_d1 * motion_forces[ub] +
+                 (p.value.link_d1 - 1.0) * motion_forces[ul];
+        }
+      }
+      r.force = -tau / l.d1;  // Simbody reports the multiplier with opposite sign
     }
   }
   return out;

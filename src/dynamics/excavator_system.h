@@ -3,7 +3,8 @@
 // a grid of compliant contact points; the upper structure S on a swing pin (prescribed angle);
 // boom, arm, bucket, rocker and connecting link on pins in the side plane; the bucket loop
 // closed at the link-bucket pin D1 by two PointInPlane constraints (2 equations, no
-// redundancy); three cylinders driven by the scenario's drive (dynamics/cylinder_drive.h): a
+// redundancy), or, with the model's bucket_linkage: closed_form and the kinematic drive, by
+// prescribing the bucket and link angles through the four-bar's closed form; three cylinders driven by the scenario's drive (dynamics/cylinder_drive.h): a
 // two-point force element (servo, hydraulic) or prescribed joint motion (kinematic).
 //
 // Frames (docs/notation.md): Simbody's Ground is G, the ground plane's frame (z normal to the
@@ -83,6 +84,8 @@ class ExcavatorSystem {
   void buildBodies();
   void buildContact();
   void buildDrives();
+  // Closed-form bucket linkage: bucket and link motions that follow the rocker's.
+  void addClosedFormLinkage();
   void assemble();
   // Static cylinder forces that hold the initial posture [N] (virtual work on the kinematics).
   std::array<double, 3> holdingForces() const;

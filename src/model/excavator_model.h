@@ -108,11 +108,19 @@ struct Swing {
   double bearing_height = 0;  // S origin above the track bottoms [m]
 };
 
+// How the ground truth closes the bucket four-bar (rocker, connecting link, bucket on the arm).
+// kConstraints: three pins and two PointInPlane constraints at D1 (any drive; the reference).
+// kClosedForm: the bucket's and link's angles follow the rocker's by the four-bar's closed form
+// (kinematics/bucket_linkage.h) as prescribed motions: no constraint, the same bodies and mass
+// properties; only a drive that prescribes the rocker's angle (kinematic) can use it.
+enum class BucketLinkageForm { kConstraints, kClosedForm };
+
 struct ExcavatorModel {
   std::string name;
   std::string source_file;
   MechanismPins pins;
   double mechanism_y = 0;  // lateral offset of the mechanism plane in S [m]
+  BucketLinkageForm bucket_linkage = BucketLinkageForm::kConstraints;  // optional model key
   Undercarriage undercarriage;
   Swing swing;
   Inertial upper_structure;  // in S

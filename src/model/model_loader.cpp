@@ -227,6 +227,13 @@ ExcavatorModel ReadModel(const YamlValue& root) {
 
   const Section mech = top.sub("mechanism");
   m.mechanism_y = mech.number("plane_y");
+  if (mech.map().has("bucket_linkage")) {
+    mech.mark("bucket_linkage");
+    m.bucket_linkage = mech.map().getChoice("bucket_linkage", {"constraints", "closed_form"}) ==
+                               "closed_form"
+                           ? BucketLinkageForm::kClosedForm
+                           : BucketLinkageForm::kConstraints;
+  }
   const Section pins = mech.sub("pins");
   MechanismPins& p = m.pins;
   p.boom_foot = pins.point("boom_foot");
