@@ -6,8 +6,11 @@
 // An experiment that times itself (not a timed test). Usage:
 //   ./build/opt/benchmarks/ground_truth_benchmark [--scenario FILE] [--duration S] [--settle S]
 //       [--accuracies 1e-5,1e-6] [--only DRIVE:INTEGRATOR] [--no-reference] [--no-bare]
+//       [--linkage constraints|closed_form|both]
 // Defaults: experiments/scenarios/paper_gentle.yaml with its own duration and settling, accuracy
-// 1e-6, every drive (kinematic, servo, hydraulic) x integrator (rk_merson, cpodes, cvode).
+// 1e-6, every drive (kinematic, servo, hydraulic) x integrator (rk_merson, cpodes, cvode), the
+// bucket loop as constraints. closed_form (model key mechanism.bucket_linkage) runs only with
+// the kinematic drive; the reference is always the constraint version.
 // benchmarks/callgrind_truth.sh runs one configuration under callgrind (instructions per
 // simulated second).
 #include <fmt/format.h>
@@ -92,6 +95,7 @@ int main(int argc, char** argv) {
   std::vector<double> accuracies = {1e-6};
   std::string only;
   bool reference = true, bare = true;
+  std::vector<BucketLinkageForm> linkages = {BucketLinkageForm::kConstraints};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto value = [&]() -> std::string {
@@ -104,6 +108,13 @@ int main(int argc, char** argv) {
     else if (a == "--only") only = value();
     else if (a == "--no-reference") reference = false;
     else if (a == "--no-bare") bare = false;
+    else if (a == "--linkage") {
+      const std::string v = value();
+      if (v == "constraints") linkages = {BucketLinkageForm::kConstraints};
+      else if (v == "closed_form") linkages = {BucketLinkageForm::kClosedForm};
+      else if (v == "both") linkages = {BucketLinkageForm::kConstraints, BucketLinkageForm::kClosedForm};
+      else throw std::runtime_error("--linkage: constraints, closed_form or both");
+    }
     else if (a == "--accuracies") {
       accuracies.clear();
       std::stringstream ss(value());
@@ -137,9 +148,9 @@ int main(int argc, char** argv) {
       "{}: {} s after {} s settling, truth.csv at {} Hz; reference: RK-Merson at {:g}; CPU "
       "seconds of this process (wall in brackets)\n\n",
       sc.name, sc.duration, sc.settle_time, rate, tightest / 100);
-  std::cout << "| drive | integrator | accuracy | steps | realizations | CPU (wall) with csv [s] | "
-               "RTF with csv | CPU (wall) 10 Hz output [s] | RTF 10 Hz | output share | "
-               "max CoP diff [mm] |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| drive | integrator | linkage | accuracy | steps | realizations | CPU (wall) with "
+               "csv [s] | RTF with csv | CPU (wall) 10 Hz output [s] | RTF 10 Hz | output share | "
+               "max CoP diff [mm] |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   DriveMode ref_drive = DriveMode::kPassive;
   SimulationResult ref;
   for (const auto& [d, im] : configs) {
@@ -148,26 +159,34 @@ int main(int argc, char** argv) {
                 .result;
       ref_drive = d;
     }
-    for (double acc : accuracies) {
-      const Timed w = RunOnce(m, sc, d, im, acc, true, rate);
-      const SimulationResult& r = w.result;
-      // Settling is simulated too: the factor counts it (simulated_seconds starts at t = 0).
-      const double simulated = sc.settle_time + r.stats.simulated_seconds;
-      std::string bare_cols = "| - | - | -";
-      if (bare) {
-        const Timed b = RunOnce(m, sc, d, im, acc, false, 10.0);
-        bare_cols = fmt::format("| {:.3f} ({:.3f}) | {:.2f} | {:.0f} %", b.cpu_seconds,
-                                b.wall_seconds, simulated / b.cpu_seconds,
-                                100.0 * (1.0 - b.cpu_seconds / w.cpu_seconds));
+    for (BucketLinkageForm form : linkages) {
+      const bool closed = form == BucketLinkageForm::kClosedForm;
+      if (closed && !(d == DriveMode::kKinematic)) continue;  // needs a prescribed rocker
+      ExcavatorModel mf = m;
+      mf.bucket_linkage = form;
+      for (double acc : accuracies) {
+        const Timed w = RunOnce(mf, sc, d, im, acc, true, rate);
+        const SimulationResult& r = w.result;
+        // Settling is simulated too: the factor counts it (simulated_seconds starts at t = 0).
+        const double simulated = sc.settle_time + r.stats.simulated_seconds;
+        std::string bare_cols = "| - | - | -";
+        if (bare) {
+          const Timed b = RunOnce(mf, sc, d, im, acc, false, 10.0);
+          bare_cols = fmt::format("| {:.3f} ({:.3f}) | {:.2f} | {:.0f} %", b.cpu_seconds,
+                                  b.wall_seconds, simulated / b.cpu_seconds,
+                                  100.0 * (1.0 - b.cpu_seconds / w.cpu_seconds));
+        }
+        const std::string diff =
+            reference ? fmt::format("{:.4f}", 1e3 * MaxCopDiff(r, ref)) : std::string("-");
+        std::cout << fmt::format("| {} | {} | {} | {:g} | {} | {} | {:.3f} ({:.3f}) | {:.2f} {} | "
+                                 "{} |{}\n",
+                                 DriveModeName(d), IntegratorName(im),
+                                 closed ? "closed_form" : "constraints", acc, r.stats.steps_taken,
+                                 r.stats.realizations, w.cpu_seconds, w.wall_seconds,
+                                 simulated / w.cpu_seconds, bare_cols, diff,
+                                 r.ok ? "" : " failed: " + r.failure)
+                  << std::flush;
       }
-      const std::string diff =
-          reference ? fmt::format("{:.4f}", 1e3 * MaxCopDiff(r, ref)) : std::string("-");
-      std::cout << fmt::format("| {} | {} | {:g} | {} | {} | {:.3f} ({:.3f}) | {:.2f} {} | {} |{}\n",
-                               DriveModeName(d), IntegratorName(im), acc, r.stats.steps_taken,
-                               r.stats.realizations, w.cpu_seconds, w.wall_seconds,
-                               simulated / w.cpu_seconds, bare_cols, diff,
-                               r.ok ? "" : " failed: " + r.failure)
-                << std::flush;
     }
   }
   return 0;
