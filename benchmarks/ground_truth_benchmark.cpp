@@ -6,7 +6,7 @@
 // An experiment that times itself (not a timed test). Usage:
 //   ./build/opt/benchmarks/ground_truth_benchmark [--scenario FILE] [--duration S] [--settle S]
 //       [--accuracies 1e-5,1e-6] [--only DRIVE:INTEGRATOR] [--no-reference] [--no-bare]
-//       [--linkage constraints|closed_form|both]
+//       [--linkage constraints|closed_form|both] [--max-order N (CVODE's BDF order limit)]
 // Defaults: experiments/scenarios/paper_gentle.yaml with its own duration and settling, accuracy
 // 1e-6, every drive (kinematic, servo, hydraulic) x integrator (rk_merson, cpodes, cvode), the
 // bucket loop as constraints. closed_form (model key mechanism.bucket_linkage) runs only with
@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   std::vector<double> accuracies = {1e-6};
   std::string only;
   bool reference = true, bare = true;
+  int max_order = 5;  // CVODE's BDF order limit
   std::vector<BucketLinkageForm> linkages = {BucketLinkageForm::kConstraints};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
     else if (a == "--only") only = value();
     else if (a == "--no-reference") reference = false;
     else if (a == "--no-bare") bare = false;
+    else if (a == "--max-order") max_order = std::stoi(value());
     else if (a == "--linkage") {
       const std::string v = value();
       if (v == "constraints") linkages = {BucketLinkageForm::kConstraints};
@@ -128,6 +130,7 @@ int main(int argc, char** argv) {
   Scenario sc = LoadScenarioFile(scenario_file, m);
   if (duration >= 0) sc.duration = duration;
   if (settle >= 0) sc.settle_time = settle;
+  sc.integrator.max_order = max_order;  // read by CVODE only
   const double rate = sc.output_rate;
   std::vector<std::pair<DriveMode, IntegratorMethod>> configs;
   for (DriveMode d : {DriveMode::kKinematic, DriveMode::kServo, DriveMode::kHydraulic}) {

@@ -17,6 +17,7 @@ SimbodyCvode::SimbodyCvode(const SimTK::MultibodySystem& system, const SimTK::St
   }
   opt.max_steps = options.max_steps;
   opt.max_step = options.max_step;
+  opt.max_order = options.max_order;
   opt.stop_at_output = options.stop_at_output;
   if (options.project) {
     opt.projection = [this](double t, const double* y, double* corr, double, double* err) {

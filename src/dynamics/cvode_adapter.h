@@ -29,6 +29,7 @@ class SimbodyCvode {
     long max_steps = 100000;              // internal steps per AdvanceTo
     double max_step = 0.0;                // 0: unlimited [s]
     bool project = true;                  // false: constraints drift (for drift studies only)
+    int max_order = 5;                    // BDF order limit 1..5 (orders 1 and 2 are A-stable)
     // false: outputs are CVODE's interpolant between its own steps (sundials::CvodeBdf's
     // stop_at_output); true: every output time ends a step.
     bool stop_at_output = true;

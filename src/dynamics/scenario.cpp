@@ -94,6 +94,12 @@ Scenario ReadScenario(const YamlMap& m, const ExcavatorModel& model) {
                                "always project)");
       }
     }
+    if (im.has("max_order")) {
+      if (s.integrator.method != IntegratorMethod::kCvode) {
+        im.get("max_order").fail("max_order is CVODE's BDF order limit: it needs method: cvode");
+      }
+      s.integrator.max_order = static_cast<int>(im.getIntInRange("max_order", 1, 5));
+    }
     im.finish();
   }
   {

@@ -60,6 +60,7 @@ struct IntegratorSettings {
   double min_step = 0.0;               // 0: Simbody's default; a step below it is a failure [s]
   long max_steps = 0;                  // internal steps per output interval; 0: the default
   bool project = true;                 // cvode only: false turns projection off (drift studies)
+  int max_order = 5;                   // cvode only: BDF order limit 1..5 (2: A-stable)
 };
 
 struct Scenario {

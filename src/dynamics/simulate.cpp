@@ -208,6 +208,7 @@ class CvodeStepper final : public Stepper {
     if (is.max_steps > 0) o.max_steps = is.max_steps;
     o.max_step = is.max_step;
     o.project = is.project;
+    o.max_order = is.max_order;
     // Outputs interpolated, not stepped to: a stop at every 1 kHz output cut CVODE's steps to
     // at most 1 ms (kinematic paper_gentle: 3303 steps at 1 kHz against 900 at 10 Hz).
     o.stop_at_output = false;

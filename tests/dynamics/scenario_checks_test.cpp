@@ -53,6 +53,16 @@ TEST(ScenarioChecks, IntegratorStepBoundsAreKeysNotAssertions) {
   EXPECT_EQ(ErrorOf("accuracy: ", "min_step: 1e-6, max_step: 0.01, accuracy: "), "");
 }
 
+TEST(ScenarioChecks, MaxOrderIsCvodesAndWithinBdfOrders) {
+  EXPECT_THAT(ErrorOf("accuracy: ", "max_order: 2, accuracy: "), HasSubstr("needs method: cvode"));
+  EXPECT_THAT(ErrorOf("method: rk_merson", "method: cvode, max_order: 6"),
+              HasSubstr("integrator.max_order"));
+  EXPECT_EQ(ErrorOf("method: rk_merson", "method: cvode, max_order: 2"), "");
+  std::string text = Base();
+  text.replace(text.find("method: rk_merson"), 17, "method: cvode, max_order: 2");
+  EXPECT_EQ(ParseScenario(text, Model()).integrator.max_order, 2);
+}
+
 TEST(ScenarioChecks, CostIsBounded) {
   EXPECT_THAT(ErrorOf("duration: 1", "duration: 1e9"),
               HasSubstr("duration: recorded time 1e+09 s outside [0, 3600] s"));
