@@ -45,7 +45,9 @@ TEST(ClosedFormLinkageCop, PaperTable3CopMatchesTheConstraintVersion) {
   ASSERT_EQ(a.records.size(), b.records.size());
   double worst = 0;
   for (size_t k = 0; k < a.records.size(); ++k) {
-    worst = std::max(worst, (a.records[k].cop_W - b.records[k].cop_W).norm());
+    // The CoP in U's (x, y) (cop_U; the plane CoP differs from it by U's pose, which the two
+    // runs integrate alike).
+    worst = std::max(worst, (a.records[k].cop_U - b.records[k].cop_U).norm());
   }
   // 0.1 mm: the bound (measured 0.0008 mm). The two runs integrate different equations
   // of the same mechanism, so they differ by the integration error of each; a lost inertia
