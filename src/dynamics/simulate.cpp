@@ -110,12 +110,10 @@ class SimbodyStepper final : public Stepper {
       t_prev_ = a.getTime();
       y_prev_ = a.getY();
       ydot_prev_ = a.getYDot();
-      // No report time inside the step: every internal step returns (TimeHasAdvanced); the
-      // first call after initialize returns at once (StartOfContinuousInterval, no step).
-      const auto status = integ_->stepTo(SimTK::Infinity);
+      // No report time inside the step: every internal step returns (TimeHasAdvanced).
+      integ_->stepTo(SimTK::Infinity);
       CheckRunning();
-      if (status == SimTK::Integrator::TimeHasAdvanced) ++steps;
-      if (max_steps_ > 0 && steps >= max_steps_ && integ_->getTime() < t) ThrowStepLimit();
+      if (max_steps_ > 0 && ++steps >= max_steps_ && integ_->getTime() < t) ThrowStepLimit();
     }
     const SimTK::State& a = integ_->getState();
     system.realize(a, SimTK::Stage::Acceleration);
