@@ -122,7 +122,7 @@ Undercarriage ScaleTracks(int sections) {
 
 UndercarriageMotion Level(double d) {
   UndercarriageMotion m;
-  m.p_WUo = Eigen::Vector3d(0, 0, -d);
+  m.p_GUo = Eigen::Vector3d(0, 0, -d);
   return m;
 }
 
@@ -150,7 +150,7 @@ TEST(SoilMemory, PlasticSoilReloadsOnTheElasticLine) {
   const auto step_to = [&](double from, double to, int steps, const auto& expected) {
     for (int i = 1; i <= steps; ++i) {
       const double d = from + (to - from) * i / steps;
-      const double p = c.calcWrench(Level(d), nullptr, &env).f_W.z() / area;
+      const double p = c.calcWrench(Level(d), nullptr, &env).f_G.z() / area;
       const double e = expected(d);
       EXPECT_NEAR(p, e, 1e-9 * std::max(e, 1.0)) << "at " << d;  // rounding
       c.raiseEnvelopes(Level(d), &env);  // the step's end accepted
@@ -164,12 +164,12 @@ TEST(SoilMemory, PlasticSoilReloadsOnTheElasticLine) {
   const auto elastic = [&](double d) { return std::max(0.0, p1 - ku * (d1 - d)); };
   const double leg = 5e-5;
   step_to(d1, d1 - leg, 9, elastic);                           // unloading, leaves the rut
-  EXPECT_EQ(c.calcWrench(Level(d1 - 2 * p1 / ku), nullptr, &env).f_W.z(), 0.0);
+  EXPECT_EQ(c.calcWrench(Level(d1 - 2 * p1 / ku), nullptr, &env).f_G.z(), 0.0);
   step_to(d1 - leg, d1, 9, elastic);                           // reloading on the same line
   step_to(d1, d1 + leg, 5, bekker);                            // past d1: Bekker again
   EXPECT_NEAR(env[0].at(0.0), d1 + leg, 1e-15);
   // Without memory (nullptr) the ground is virgin: Bekker below d1 as well.
-  EXPECT_NEAR(c.calcWrench(Level(d1), nullptr, nullptr).f_W.z() / area, bekker(d1), 1e-9 * p1);
+  EXPECT_NEAR(c.calcWrench(Level(d1), nullptr, nullptr).f_G.z() / area, bekker(d1), 1e-9 * p1);
 }
 
 }  // namespace
