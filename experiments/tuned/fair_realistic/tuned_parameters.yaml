@@ -2,7 +2,7 @@
 # The experiment's `tuned_parameters:` key reads it back.
 kind: tuned_parameters
 experiment: fair_realistic
-estimator_model: 7c51b0d043119741
+estimator_model: 8bb0debe1d19ed62
 estimators:
   # cog: objective on train 1.20731 -> 1.20731
   - {label: cog, name: cog, params: {}}
