@@ -142,7 +142,7 @@ void BM_BodyMotions(benchmark::State& state) {
   CylinderState c;
   c.length = f.stream[10].length;
   const MechanismState s = f.kin.jointsFromCylinders(c).value;
-  for (auto _ : state) benchmark::DoNotOptimize(f.kin.bodyMotions(s, f.stream[10].swing));
+  for (auto _ : state) benchmark::DoNotOptimize(f.kin.calcBodyMotions(s, f.stream[10].swing));
 }
 BENCHMARK(BM_BodyMotions);
 

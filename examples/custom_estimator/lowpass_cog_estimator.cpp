@@ -23,7 +23,7 @@ class LowpassCogEstimator final : public tiplab::EstimatorBase {
     const auto joints = kin_.jointsFromCylinders(c);
     if (!joints.ok()) return invalid(sample.time);
     mk_.setPosture(joints.value, sample.swing.angle);
-    const Eigen::Vector3d com = mk_.centreOfMass();  // in U [m]
+    const Eigen::Vector3d com = mk_.calcCentreOfMass();  // in U [m]
     // First sample: start at the measurement (the machine is at rest before it).
     const Eigen::Vector2d now = com.head<2>();
     if (started_) {

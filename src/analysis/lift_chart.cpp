@@ -114,7 +114,7 @@ LiftPointResult LiftChartCalculator::evaluateAt(const LiftPosture& posture,
   // Machine's mass centre in U, the bucket left out unless it stays on.
   SwingState sw;
   sw.angle = swing;
-  const BodyMotions bodies = kin_.bodyMotions(j, sw);
+  const BodyMotions bodies = kin_.calcBodyMotions(j, sw);
   double mass = 0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) {

@@ -44,7 +44,7 @@ class ContactLaw {
   // and the track leaves its rut at d = d_max - pressure(d_max, 0, d_max) / K_u; 0 otherwise.
   virtual double unloadingStiffness() const { return 0.0; }
   // Sinkage under a uniform static pressure on virgin ground [m].
-  virtual double staticSinkage(double pressure) const = 0;
+  virtual double calcStaticSinkage(double pressure) const = 0;
 };
 
 // The law for a ground: plastic soils get "plastic_soil", every other ground "hunt_crossley".

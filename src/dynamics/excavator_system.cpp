@@ -124,7 +124,7 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
   void calcForce(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
     const ContactWrench w =
-        sys_.contact().calcWrench(sys_.undercarriageMotion(s), states(s), envelopes(s));
+        sys_.contact().calcWrench(sys_.calcUndercarriageMotion(s), states(s), envelopes(s));
     SimTK::Value<ContactWrench>::updDowncast(forces_.updCacheEntry(s, cache_)) = w;
     const MobilizedBody& u = sys_.body(BodyIndex::kUndercarriage);
     body_forces[u.getMobilizedBodyIndex()] += SimTK::SpatialVec(
@@ -136,18 +136,18 @@ class ExcavatorSystem::ContactForceImpl final : public SimTK::Force::Custom::Imp
       TrackContact::Envelopes& next = SimTK::Value<TrackContact::Envelopes>::updDowncast(
                                           forces_.updDiscreteVarUpdateValue(s, dv_)).upd();
       next = *env;
-      sys_.contact().raiseEnvelopes(sys_.undercarriageMotion(s), &next);
+      sys_.contact().raiseEnvelopes(sys_.calcUndercarriageMotion(s), &next);
       forces_.markDiscreteVarUpdateValueRealized(s, dv_);
     }
     const int n = sys_.contact().stateCount();
     if (n == 0) return;
     const ContactWrench& w = SimTK::Value<ContactWrench>::downcast(forces_.getCacheEntry(s, cache_));
     SimTK::Vector& zdot = forces_.updZDot(s);
-    sys_.contact().calcRates(sys_.undercarriageMotion(s), w, states(s), &zdot[z0_]);
+    sys_.contact().calcRates(sys_.calcUndercarriageMotion(s), w, states(s), &zdot[z0_]);
   }
 
   SimTK::Real calcPotentialEnergy(const State& s) const override {
-    return sys_.contact().calcEnergy(sys_.undercarriageMotion(s), states(s), envelopes(s));
+    return sys_.contact().calcEnergy(sys_.calcUndercarriageMotion(s), states(s), envelopes(s));
   }
 
   bool dependsOnlyOnPositions() const override { return false; }
@@ -390,7 +390,7 @@ void ExcavatorSystem::assemble() {
   // Estimated static sinkage under the machine's weight (normal component of gravity).
   double mass = 0;
   for (double m : kin_->masses()) mass += m;
-  const double sink = contact_->staticSinkage(mass * std::abs(gravity_[2]));
+  const double sink = contact_->calcStaticSinkage(mass * std::abs(gravity_[2]));
   bodies_[0].setQToFitTranslation(s, Vec3(0, 0, -sink));
   if (!swingIsLocked()) bodies_[1].setOneQ(s, 0, scenario_.swing_angle);
   bodies_[2].setOneQ(s, 0, initial_joints_.q[0]);
@@ -401,9 +401,9 @@ void ExcavatorSystem::assemble() {
   system_.realize(s, SimTK::Stage::Position);
   system_.project(s, 1e-12);
   // Soil memory starts at the initial sinkage (the machine was set down there), bristles relaxed.
-  if (double* z = contact_force_->updStates(s)) contact_->initialStates(undercarriageMotion(s), z);
+  if (double* z = contact_force_->updStates(s)) contact_->initialStates(calcUndercarriageMotion(s), z);
   if (TrackContact::Envelopes* env = contact_force_->updEnvelopes(s)) {
-    *env = contact_->initialEnvelopes(undercarriageMotion(s));
+    *env = contact_->initialEnvelopes(calcUndercarriageMotion(s));
   }
   system_.realize(s, SimTK::Stage::Acceleration);
   initial_ = s;
@@ -414,7 +414,7 @@ void ExcavatorSystem::lockUndercarriage() {
   system_.realize(initial_, SimTK::Stage::Acceleration);
 }
 
-UndercarriageMotion ExcavatorSystem::undercarriageMotion(const State& s) const {
+UndercarriageMotion ExcavatorSystem::calcUndercarriageMotion(const State& s) const {
   const Transform& X_GU = bodies_[0].getBodyTransform(s);
   const SimTK::SpatialVec& V_GU = bodies_[0].getBodyVelocity(s);
   UndercarriageMotion m;
@@ -432,11 +432,11 @@ const double* ExcavatorSystem::contactStates(const State& s) const {
 }
 
 ContactWrench ExcavatorSystem::calcContactWrench(const State& s) const {
-  return contact_->calcWrench(undercarriageMotion(s), contactStates(s), contact_force_->envelopes(s));
+  return contact_->calcWrench(calcUndercarriageMotion(s), contactStates(s), contact_force_->envelopes(s));
 }
 
-ContactReadout ExcavatorSystem::contactReadout(const State& s) const {
-  return contact_->readout(undercarriageMotion(s), contactStates(s), contact_force_->envelopes(s));
+ContactReadout ExcavatorSystem::calcContactReadout(const State& s) const {
+  return contact_->readout(calcUndercarriageMotion(s), contactStates(s), contact_force_->envelopes(s));
 }
 
 std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) const {
@@ -479,7 +479,7 @@ std::array<CylinderReading, 3> ExcavatorSystem::readCylinders(const State& s) co
   return out;
 }
 
-double ExcavatorSystem::constraintError(const State& s) const {
+double ExcavatorSystem::calcConstraintError(const State& s) const {
   const SimTK::Vector& qerr = s.getQErr();
   double e = 0;
   for (int i = 0; i < qerr.size(); ++i) e = std::max(e, std::abs(qerr[i]));

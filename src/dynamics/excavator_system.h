@@ -63,16 +63,16 @@ class ExcavatorSystem {
   SimTK::Vec3 stationOnBody(BodyIndex b, const Eigen::Vector3d& p_S) const;
 
   // U's pose and velocity in G (what the track contact needs).
-  UndercarriageMotion undercarriageMotion(const SimTK::State& s) const;
+  UndercarriageMotion calcUndercarriageMotion(const SimTK::State& s) const;
   // The contact's continuous states (soil memory, bristles); nullptr when it has none.
   const double* contactStates(const SimTK::State& s) const;
   // Contact wrench on U (the same the integrator sees) and which readout points carry load.
   ContactWrench calcContactWrench(const SimTK::State& s) const;
-  ContactReadout contactReadout(const SimTK::State& s) const;
+  ContactReadout calcContactReadout(const SimTK::State& s) const;
   // Cylinder readings; requires Stage::Acceleration for the kinematic drive's force.
   std::array<CylinderReading, 3> readCylinders(const SimTK::State& s) const;
   // Loop-closure and prescribed-motion errors (max abs) at the position level [m or rad].
-  double constraintError(const SimTK::State& s) const;
+  double calcConstraintError(const SimTK::State& s) const;
   // Joint coordinates of boom, arm, bucket, rocker (relative to arm) and link (relative to
   // rocker), and the swing angle.
   using Joints = JointState;  // plain data, truth/truth_record.h

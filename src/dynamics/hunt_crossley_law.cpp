@@ -23,7 +23,7 @@ class HuntCrossleyLaw final : public ContactLaw {
   double damping() const override { return c_; }
   bool isLinear() const override { return e_ == 1.0; }
   bool hasMemory() const override { return false; }
-  double staticSinkage(double pressure) const override { return std::pow(pressure / k_, 1.0 / e_); }
+  double calcStaticSinkage(double pressure) const override { return std::pow(pressure / k_, 1.0 / e_); }
 
  private:
   double k_, e_, c_;

@@ -28,7 +28,7 @@ class PlasticSoilLaw final : public ContactLaw {
   bool isLinear() const override { return false; }
   bool hasMemory() const override { return true; }
   double unloadingStiffness() const override { return ku_; }
-  double staticSinkage(double pressure) const override { return std::pow(pressure / k_, 1.0 / n_); }
+  double calcStaticSinkage(double pressure) const override { return std::pow(pressure / k_, 1.0 / n_); }
 
  private:
   double k_, n_, ku_, c_;

@@ -420,8 +420,8 @@ ContactReadout TrackContact::readout(const UndercarriageMotion& m, const double*
   return out;
 }
 
-double TrackContact::staticSinkage(double weight) const {
-  return law_->staticSinkage(weight / (2.0 * length_ * width_));
+double TrackContact::calcStaticSinkage(double weight) const {
+  return law_->calcStaticSinkage(weight / (2.0 * length_ * width_));
 }
 
 }  // namespace tiplab

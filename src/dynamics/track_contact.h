@@ -133,7 +133,7 @@ class TrackContact {
   const ContactLaw& law() const { return *law_; }
   int rows() const { return rows_; }
   // Sinkage under the machine's weight spread evenly on both tracks [m].
-  double staticSinkage(double weight) const;
+  double calcStaticSinkage(double weight) const;
 
  private:
   struct Affine {  // f(x, y) = c0 + cx x + cy y over U's track plane

@@ -172,7 +172,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   const Eigen::Vector3d moment = cw.m_Uo_G + ToEigen(p_GUo).cross(force);
   r.normal_right = cw.track[0].normal;
   r.normal_left = cw.track[1].normal;
-  const ContactReadout ro = sys.contactReadout(s);
+  const ContactReadout ro = sys.calcContactReadout(s);
   r.points_in_contact = ro.points_in_contact;
   r.first_loaded_row = ro.first_loaded_row;
   r.last_loaded_row = ro.last_loaded_row;
@@ -264,7 +264,7 @@ TruthRecord MeasureTruth(const ExcavatorSystem& sys, const SimTK::State& s) {
   r.cylinders = sys.readCylinders(s);
   r.kinetic_energy = sys.system().calcKineticEnergy(s);
   r.potential_energy = sys.system().calcPotentialEnergy(s);
-  r.constraint_error = sys.constraintError(s);
+  r.constraint_error = sys.calcConstraintError(s);
   return r;
 }
 

@@ -13,7 +13,7 @@ Estimate CogEstimator::update(const SensorSample& sample) {
   const auto joints = kin_.jointsFromCylinders(c);
   if (!joints.ok()) return invalid(sample.time);
   mk_.setPosture(joints.value, sample.swing.angle);
-  const Eigen::Vector3d com_U = mk_.centreOfMass();
+  const Eigen::Vector3d com_U = mk_.calcCentreOfMass();
   return finish(sample.time, com_U.head<2>(),
                 total_mass_ * Eigen::Vector3d(0, 0, -kStandardGravity), com_U.z());
 }

@@ -43,17 +43,17 @@ ScopeBox KinematicErrorScope(const MassKinematics& mk, const MechanismState& s,
       u.qdd[2] = u.rocker_dd / rest.rocker_per_bucket;
       u.link_dd = rest.link_per_bucket * u.qdd[2];
     }
-    sens[k] = mk.accelerationSums(u, rotational_inertia);
+    sens[k] = mk.calcAccelerationSums(u, rotational_inertia);
   }
   // Velocity, swing and gravity terms: the sums with zero stroke accelerations.
   ZmpSums base = ZmpMomentSums(mk.masses(), motion, g_U);
   for (int k = 0; k < kNumCylinders; ++k) base += sens[k].scaled(-cyl.accel[k]);
-  Eigen::Vector2d com_U = mk.centreOfMass().head<2>();
+  Eigen::Vector2d com_U = mk.calcCentreOfMass().head<2>();
   if (external) {
     base += *external;
     double total_mass = 0;
     for (double m : mk.masses()) total_mass += m;
-    const CorrectedCog cog = LoadCorrectedCog(mk.centreOfMass(), total_mass, g_U, *external);
+    const CorrectedCog cog = LoadCorrectedCog(mk.calcCentreOfMass(), total_mass, g_U, *external);
     if (!cog.ok) return ScopeBox{};
     com_U = cog.point;
   }

@@ -16,7 +16,7 @@ EstimatorBase::EstimatorBase(const ExcavatorKinematics& kin, const EstimatorPara
   // FASM normaliser: the machine at rest in the reference pose (all joint angles 0, swing 0).
   const auto ref = kin_.completeLinkage(MechanismState{});
   if (!ref.ok()) throw std::invalid_argument("estimator: reference pose invalid: " + ref.reason);
-  const Eigen::Vector3d com_U = kin_.centreOfMass(ref.value, SwingState{});
+  const Eigen::Vector3d com_U = kin_.calcCentreOfMass(ref.value, SwingState{});
   fasm_at_rest_ = ForceAngleMeasure(support_, com_U,
                                     total_mass_ * Eigen::Vector3d(0, 0, -kStandardGravity));
   if (!(fasm_at_rest_ > 0)) {

@@ -59,7 +59,7 @@ Estimate LoadSensingEstimator::update(const SensorSample& sample) {
   Eigen::Vector3d f_r = ext.force;
   for (int i = 0; i < kNumBodies; ++i) f_r += mk_.masses()[i] * (g_U - mm.bodies[i].com_acc);
   return finish(sample.time, Eigen::Vector2d(sums.mx / sums.fz, sums.my / sums.fz), f_r,
-                mk_.centreOfMass().z());
+                mk_.calcCentreOfMass().z());
 }
 
 }  // namespace tiplab

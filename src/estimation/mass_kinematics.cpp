@@ -163,7 +163,7 @@ void MassKinematics::accelerationPart(const MechanismState& s, bool rotational_i
   }
 }
 
-ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
+ZmpSums MassKinematics::calcAccelerationSums(const MechanismState& s,
                                          bool rotational_inertia) const {
   double al[kNumLinks];
   Eigen::Vector2d oa[kNumLinks];
@@ -189,7 +189,7 @@ ZmpSums MassKinematics::accelerationSums(const MechanismState& s,
   return sums;
 }
 
-Eigen::Vector3d MassKinematics::centreOfMass() const {
+Eigen::Vector3d MassKinematics::calcCentreOfMass() const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < kNumBodies; ++i) sum += masses_[i] * com_U_[i];
   return sum / total_mass_;

@@ -1,12 +1,12 @@
 // Fast mass-centre kinematics for the estimators' inner loop: the same quantities as
-// ExcavatorKinematics::bodyMotions (mass centres of the seven bodies in U with velocity and
+// ExcavatorKinematics::calcBodyMotions (mass centres of the seven bodies in U with velocity and
 // acceleration relative to U), split in two stages so that several motions at one posture cost
 // one set of trigonometric functions:
 //   setPosture(s, psi)   angles only: the rotation of each link (one sin/cos per link and swing)
 //   motion(s, ...)       rates and accelerations at that posture: arithmetic only
 // Motion is linear in the accelerations (alpha J r) and quadratic in the rates (-omega^2 r), so
 // SCZMP's error scope evaluates sensitivities by motion() calls at zero rates.
-// Equal to ExcavatorKinematics::bodyMotions to round-off (tests/estimation/mass_kinematics_test).
+// Equal to ExcavatorKinematics::calcBodyMotions to round-off (tests/estimation/mass_kinematics_test).
 #pragma once
 
 #include <Eigen/Dense>
@@ -33,9 +33,9 @@ class MassKinematics {
   // rates of s taken as zero, i.e. a_i = R_US sum alpha J r, v_i = 0 (cheaper).
   void accelerationPart(const MechanismState& s, bool rotational_inertia, MassMotion* out) const;
   // ZmpMomentSums(masses, accelerationPart(s), g_U = 0) without building the motions.
-  ZmpSums accelerationSums(const MechanismState& s, bool rotational_inertia) const;
+  ZmpSums calcAccelerationSums(const MechanismState& s, bool rotational_inertia) const;
   // Centre of mass in U at the cached posture [m].
-  Eigen::Vector3d centreOfMass() const;
+  Eigen::Vector3d calcCentreOfMass() const;
   const std::array<double, kNumBodies>& masses() const { return masses_; }
 
  private:

@@ -7,13 +7,13 @@ namespace tiplab {
 MassMotion CalcMassMotion(const ExcavatorKinematics& kin, const MechanismState& s,
                           const SwingState& swing, bool rotational_inertia) {
   MassMotion out;
-  out.bodies = kin.bodyMotions(s, swing);
+  out.bodies = kin.calcBodyMotions(s, swing);
   if (rotational_inertia) {
     const ExcavatorModel& m = kin.model();
     const double iyy[kNumLinks] = {m.boom.inertia_com(1, 1), m.arm.inertia_com(1, 1),
                                    m.bucket.inertia_com(1, 1), m.rocker.inertia_com(1, 1),
                                    m.link.inertia_com(1, 1)};
-    const auto links = kin.linkMotions(s);
+    const auto links = kin.calcLinkMotions(s);
     double h = 0;  // sum I alpha about -y of S
     for (int i = 0; i < kNumLinks; ++i) h += iyy[i] * links[i].alpha;
     out.hdot_xy = Eigen::Vector2d(h * std::sin(swing.angle), -h * std::cos(swing.angle));

@@ -159,7 +159,7 @@ KinResult<CylinderState> ExcavatorKinematics::cylindersFromJoints(
   return KinResult<CylinderState>::Ok(c);
 }
 
-std::array<LinkMotion, kNumLinks> ExcavatorKinematics::linkMotions(const MechanismState& s) const {
+std::array<LinkMotion, kNumLinks> ExcavatorKinematics::calcLinkMotions(const MechanismState& s) const {
   const auto frames = LinkFrames(model_.pins, s);
   std::array<LinkMotion, kNumLinks> out;
   for (int i = 0; i < kNumLinks; ++i) {
@@ -195,7 +195,7 @@ Eigen::Matrix<double, 2, 3> ExcavatorKinematics::comJacobian(Link link,
     unit.rocker_d = k == 2 ? s.rocker_per_bucket : 0.0;
     unit.link_d = k == 2 ? s.link_per_bucket : 0.0;
     unit.rocker_dd = unit.link_dd = 0.0;
-    jac.col(k) = linkMotions(unit)[static_cast<int>(link)].com_vel;
+    jac.col(k) = calcLinkMotions(unit)[static_cast<int>(link)].com_vel;
   }
   return jac;
 }
@@ -208,17 +208,17 @@ Eigen::Vector2d ExcavatorKinematics::comJacobianDotTimesRate(Link link,
   no_acc.qdd.setZero();
   const auto full = completeLinkage(no_acc);
   const MechanismState& st = full.ok() ? full.value : no_acc;
-  return linkMotions(st)[static_cast<int>(link)].com_acc;
+  return calcLinkMotions(st)[static_cast<int>(link)].com_acc;
 }
 
-BodyMotions ExcavatorKinematics::bodyMotions(const MechanismState& s,
+BodyMotions ExcavatorKinematics::calcBodyMotions(const MechanismState& s,
                                              const SwingState& swing) const {
   BodyMotions out;
   out[0].com = model_.undercarriage.inertial.com;  // fixed in U
   // Bodies of S: position, velocity and acceleration in S, then rotated into U.
   std::array<PointMotion, kNumBodies - 1> motion_S;
   motion_S[0].com = model_.upper_structure.com;
-  const auto links = linkMotions(s);
+  const auto links = calcLinkMotions(s);
   for (int i = 0; i < kNumLinks; ++i) {
     motion_S[1 + i].com = Lift(links[i].com, com_y_[i]);
     motion_S[1 + i].com_vel = Lift(links[i].com_vel, 0.0);
@@ -240,9 +240,9 @@ BodyMotions ExcavatorKinematics::bodyMotions(const MechanismState& s,
   return out;
 }
 
-Eigen::Vector3d ExcavatorKinematics::centreOfMass(const MechanismState& s,
+Eigen::Vector3d ExcavatorKinematics::calcCentreOfMass(const MechanismState& s,
                                                   const SwingState& swing) const {
-  const BodyMotions b = bodyMotions(s, swing);
+  const BodyMotions b = calcBodyMotions(s, swing);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double m = 0;
   for (int i = 0; i < kNumBodies; ++i) {

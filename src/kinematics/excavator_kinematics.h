@@ -96,7 +96,7 @@ class ExcavatorKinematics {
   KinResult<MechanismState> completeLinkage(MechanismState joints) const;
 
   // Planar forward kinematics: every link's orientation and mass-centre motion in S.
-  std::array<LinkMotion, kNumLinks> linkMotions(const MechanismState& s) const;
+  std::array<LinkMotion, kNumLinks> calcLinkMotions(const MechanismState& s) const;
   // Position in S's side plane of a point fixed to a link, given by its reference-pose coordinates.
   Eigen::Vector2d pointOnLink(Link link, const PlanePoint& p_ref, const MechanismState& s) const;
   // d(com)/dq of a link (2 x 3, rows x and z) and dJ/dt * qd (the eq. 12 route).
@@ -104,9 +104,9 @@ class ExcavatorKinematics {
   Eigen::Vector2d comJacobianDotTimesRate(Link link, const MechanismState& s) const;
 
   // Mass centres of all seven bodies in U, with motion relative to U.
-  BodyMotions bodyMotions(const MechanismState& s, const SwingState& swing) const;
+  BodyMotions calcBodyMotions(const MechanismState& s, const SwingState& swing) const;
   // The machine's centre of mass in U (eq. 13).
-  Eigen::Vector3d centreOfMass(const MechanismState& s, const SwingState& swing) const;
+  Eigen::Vector3d calcCentreOfMass(const MechanismState& s, const SwingState& swing) const;
   // Tip of the bucket (D2) in S's side plane.
   Eigen::Vector2d bucketTip(const MechanismState& s) const;
 

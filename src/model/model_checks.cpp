@@ -192,7 +192,7 @@ void CheckLinkageOverStroke(const ExcavatorModel& m, const ExcavatorKinematics& 
 void CheckMassMomentsFinite(const ExcavatorModel& m, const ExcavatorKinematics& kin) {
   const auto ref = kin.completeLinkage(MechanismState{});
   if (!ref.ok()) Fail(m, "mechanism.pins", "the reference pose does not close: " + ref.reason);
-  const BodyMotions bodies = kin.bodyMotions(ref.value, SwingState{});
+  const BodyMotions bodies = kin.calcBodyMotions(ref.value, SwingState{});
   const char* const keys[kNumBodies] = {"undercarriage.body.com", "bodies.upper_structure.com",
                                         "bodies.boom.com",        "bodies.arm.com",
                                         "bodies.bucket.com",      "bodies.rocker.com",

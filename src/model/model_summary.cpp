@@ -18,7 +18,7 @@ std::string SummariseModel(const ExcavatorModel& m) {
   out += fmt::format("  total mass            {:.3f} kg\n", m.totalMass());
 
   const auto ref = kin.completeLinkage(MechanismState{});
-  const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
+  const Eigen::Vector3d cog = kin.calcCentreOfMass(ref.value, SwingState{});
   out += fmt::format("  CoG at reference pose ({:.4f}, {:.4f}, {:.4f}) m in U\n", cog.x(), cog.y(),
                      cog.z());
   const Eigen::Vector2d tip = kin.bucketTip(ref.value);
@@ -64,7 +64,7 @@ std::vector<std::string> ModelWarnings(const ExcavatorModel& m) {
   const ExcavatorKinematics kin(m);
   const auto ref = kin.completeLinkage(MechanismState{});
   if (!ref.ok()) return out;
-  const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
+  const Eigen::Vector3d cog = kin.calcCentreOfMass(ref.value, SwingState{});
   const SupportRectangle support = SupportOf(m);
   const double hx = support.half_length, hy = support.half_width;
   const double margin = std::min({hx - std::abs(cog.x()), hy - std::abs(cog.y())});

@@ -208,7 +208,7 @@ TEST(TrackContact, BekkerPlateOnEverySoil) {
       EXPECT_NEAR(w.f_G.z(), expected, 1e-10 * expected) << r.name << " z " << z;
     }
     const double weight = 343.7;
-    EXPECT_NEAR(c.staticSinkage(weight), std::pow(weight / area / k_bekker, 1.0 / r.n),
+    EXPECT_NEAR(c.calcStaticSinkage(weight), std::pow(weight / area / k_bekker, 1.0 / r.n),
                 1e-12) << r.name;
   }
 }

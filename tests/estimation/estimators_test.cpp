@@ -54,7 +54,7 @@ TEST(Estimators, AtRestEveryEstimatorEqualsTheCog) {
         c.length = s.length;
         const auto joints = kin.jointsFromCylinders(c);
         ASSERT_TRUE(joints.ok()) << joints.reason;
-        const Eigen::Vector3d com = kin.centreOfMass(joints.value, s.swing);
+        const Eigen::Vector3d com = kin.calcCentreOfMass(joints.value, s.swing);
         // The pressures that hold the pose (load_sensing reads them; the others ignore them).
         testing_support::SetInverseDynamicsPressures(kin, joints.value, s.swing, &s);
         for (const auto& [name, params] : AllConfigurations()) {
@@ -76,7 +76,7 @@ TEST(Estimators, AtRestEveryEstimatorEqualsTheCog) {
   }
 }
 
-// Point-mass ZMP computed independently: mass-centre positions from bodyMotions at t and t +- h
+// Point-mass ZMP computed independently: mass-centre positions from calcBodyMotions at t and t +- h
 // (positions only), accelerations by central differences, then eq. 17 / 18 (typo fixed).
 Eigen::Vector2d IndependentZmp(const ExcavatorKinematics& kin, const StrokeTrajectory& traj,
                                double t) {
@@ -88,7 +88,7 @@ Eigen::Vector2d IndependentZmp(const ExcavatorKinematics& kin, const StrokeTraje
     c.length = traj.at(tj).length;
     const auto s = kin.jointsFromCylinders(c);
     EXPECT_TRUE(s.ok());
-    b[j] = kin.bodyMotions(s.value, SwingState{traj.swingAt(tj).angle, 0, 0});
+    b[j] = kin.calcBodyMotions(s.value, SwingState{traj.swingAt(tj).angle, 0, 0});
   }
   double num_x = 0, num_y = 0, den = 0;
   for (int i = 0; i < kNumBodies; ++i) {
@@ -198,7 +198,7 @@ TEST(Estimators, KalmanZmpWithImuTiltsGravity) {
   s.imu.pitch = 0.05;
   CylinderState c;
   c.length = s.length;
-  const Eigen::Vector3d com = kin.centreOfMass(kin.jointsFromCylinders(c).value, s.swing);
+  const Eigen::Vector3d com = kin.calcCentreOfMass(kin.jointsFromCylinders(c).value, s.swing);
   Estimate e;
   for (int n = 0; n < 300; ++n) e = est->update(s);
   EXPECT_NEAR(e.point.x(), com.x() + com.z() * std::tan(0.05), kRestTol);

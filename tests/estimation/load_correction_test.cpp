@@ -53,8 +53,8 @@ struct HeldPayload {
              Eigen::Vector2d(0, -kStandardGravity);
     }
     for (int k = 0; k < 3; ++k) force[k] = -gen[k] / lengthPerAngle(kin_p, k);
-    com_loaded_U = kin_p.centreOfMass(s, SwingState{});
-    const Eigen::Vector3d com = kin.centreOfMass(s, SwingState{});
+    com_loaded_U = kin_p.calcCentreOfMass(s, SwingState{});
+    const Eigen::Vector3d com = kin.calcCentreOfMass(s, SwingState{});
     const Eigen::Vector2d pp = kin.pointOnLink(Link::kBucket, PlanePoint(p_ref.x(), p_ref.z()), s);
     moment_shift = mp * (model.swing.axis_x + pp.x() - com.x()) / (model.totalMass() + mp);
     EXPECT_NEAR(com_loaded_U.x() - com.x(), moment_shift, 1e-12);

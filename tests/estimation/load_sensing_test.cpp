@@ -126,8 +126,8 @@ TEST(LoadSensing, AStaticPayloadHeldByItsPressuresGivesTheLoadedCog) {
     sample.pressure_cap[k] = f > 0 ? f / c.area_cap() : 0.0;
     sample.pressure_rod[k] = f < 0 ? -f / c.area_rod() : 0.0;
   }
-  const Eigen::Vector3d com_G = kin_p.centreOfMass(s, SwingState{});
-  const Eigen::Vector3d com = kin.centreOfMass(s, SwingState{});
+  const Eigen::Vector3d com_G = kin_p.calcCentreOfMass(s, SwingState{});
+  const Eigen::Vector3d com = kin.calcCentreOfMass(s, SwingState{});
   // The payload moment by hand: x_true - x_G = m_p (x_p - x_G) / (M + m_p), x_p the payload's x
   // in U at this pose.
   const Eigen::Vector2d pp = kin.pointOnLink(Link::kBucket, PlanePoint(p_ref.x(), p_ref.z()), s);

@@ -28,7 +28,7 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
       const SwingState swing{rng.normal(0, 2), rng.normal(0, 0.5), rng.normal(0, 1)};
       const auto s = kin.jointsFromCylinders(c);
       ASSERT_TRUE(s.ok());
-      const BodyMotions ref = kin.bodyMotions(s.value, swing);
+      const BodyMotions ref = kin.calcBodyMotions(s.value, swing);
       const MassMotion ref_rot = CalcMassMotion(kin, s.value, swing, true);
       mk.setPosture(s.value, swing.angle);
       MassMotion got;
@@ -39,7 +39,7 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
         EXPECT_LT((got.bodies[i].com_acc - ref[i].com_acc).norm(), kRelTol * (1 + ref[i].com_acc.norm())) << i;
       }
       EXPECT_LT((got.hdot_xy - ref_rot.hdot_xy).norm(), kRelTol * (1 + ref_rot.hdot_xy.norm()));
-      EXPECT_LT((mk.centreOfMass() - kin.centreOfMass(s.value, swing)).norm(), kRelTol * scale);
+      EXPECT_LT((mk.calcCentreOfMass() - kin.calcCentreOfMass(s.value, swing)).norm(), kRelTol * scale);
       // The acceleration part equals the full motion with the rates set to zero.
       MechanismState still = s.value;
       still.qd.setZero();
@@ -53,7 +53,7 @@ TEST(MassKinematics, EqualsBodyMotionsOfExcavatorKinematics) {
       }
       EXPECT_LT((full.hdot_xy - part.hdot_xy).norm(), kRelTol * (1 + full.hdot_xy.norm()));
       const ZmpSums ref_sums = ZmpMomentSums(mk.masses(), part, Eigen::Vector3d::Zero());
-      const ZmpSums sums = mk.accelerationSums(s.value, true);
+      const ZmpSums sums = mk.calcAccelerationSums(s.value, true);
       const double sum_scale = 1 + std::abs(ref_sums.fz) + std::abs(ref_sums.mx);
       EXPECT_NEAR(sums.fz, ref_sums.fz, kRelTol * sum_scale);
       EXPECT_NEAR(sums.mx, ref_sums.mx, kRelTol * sum_scale);

@@ -10,8 +10,8 @@ namespace testing_support {
 void SetInverseDynamicsPressures(const ExcavatorKinematics& kin, const MechanismState& s,
                                  const SwingState& swing, SensorSample* sample) {
   const ExcavatorModel& m = kin.model();
-  const BodyMotions b = kin.bodyMotions(s, swing);
-  const auto lm = kin.linkMotions(s);
+  const BodyMotions b = kin.calcBodyMotions(s, swing);
+  const auto lm = kin.calcLinkMotions(s);
   const Link links[kNumLinks] = {Link::kBoom, Link::kArm, Link::kBucket, Link::kRocker,
                                  Link::kConnectingLink};
   const double iyy[kNumLinks] = {m.boom.inertia_com(1, 1), m.arm.inertia_com(1, 1),

@@ -124,7 +124,7 @@ TEST(LoadSensingVsTruth, StaticPayloadIsSensedAndTheKinematicEstimatorsMissItsMo
   for (int j = 0; j < 3; ++j) cyl.length[j] = m.cylinders[j].length_min + sc.initial_stroke[j];
   const auto pose = kin.jointsFromCylinders(cyl);
   ASSERT_TRUE(pose.ok());
-  const double x_g = kin.centreOfMass(pose.value, SwingState{}).x();
+  const double x_g = kin.calcCentreOfMass(pose.value, SwingState{}).x();
   const double x_p =
       m.swing.axis_x + kin.pointOnLink(Link::kBucket, PlanePoint(0.52, 0.07), pose.value).x();
   const double shift = mp * (x_p - x_g) / (m.totalMass() + mp);

@@ -240,7 +240,7 @@ TEST_P(Kinematics, ForwardKinematicsMatchesHandRotationOfThePinTable) {
   EXPECT_NEAR((kin.pointOnLink(Link::kArm, pin.bucket_pivot, s) - c4q).norm(), 0, kHandPositionTol);
 
   // Mass centres of the three main links, rotated by hand from the file's reference values.
-  const auto links = kin.linkMotions(s);
+  const auto links = kin.calcLinkMotions(s);
   const auto xz = [](const Eigen::Vector3d& v) { return Eigen::Vector2d(v.x(), v.z()); };
   const Eigen::Vector2d boom_com = pin.boom_foot + RotByHand(xz(model_.boom.com) - pin.boom_foot, q[0]);
   const Eigen::Vector2d arm_com = b3q + RotByHand(xz(model_.arm.com) - pin.arm_pivot, q[0] + q[1]);
@@ -286,7 +286,7 @@ TEST_P(Kinematics, ComJacobianMatchesCentralDifferencesOfTheComs) {
     const auto com_at = [&](int link, int k, double x) {
       Eigen::Vector3d q = s.q;
       q[k] = x;
-      return kin.linkMotions(AtJoints(kin, q))[link].com;
+      return kin.calcLinkMotions(AtJoints(kin, q))[link].com;
     };
     for (int link = 0; link < kNumLinks; ++link) {
       const Eigen::Matrix<double, 2, 3> jac = kin.comJacobian(static_cast<Link>(link), s);
@@ -317,11 +317,11 @@ TEST_P(Kinematics, ComJacobianDotTimesRateMatchesCentralDifferences) {
       const double scale = kin.comJacobian(static_cast<Link>(link), s).norm() * s.qd.squaredNorm();
       EXPECT_LE((an - fd).norm(), kFirstDerivativeTol * scale) << LinkName(static_cast<Link>(link));
       // And the mass-centre acceleration is J qdd + Jdot qd (eq. 12).
-      const Eigen::Vector2d acc = kin.linkMotions(s)[link].com_acc;
+      const Eigen::Vector2d acc = kin.calcLinkMotions(s)[link].com_acc;
       const Eigen::Vector2d eq12 = kin.comJacobian(static_cast<Link>(link), s) * s.qdd + an;
       EXPECT_LE((acc - eq12).norm(), kIdentityRelTol * (acc.norm() + scale)) << LinkName(static_cast<Link>(link));
       // And the velocity is J qd.
-      EXPECT_LE((kin.linkMotions(s)[link].com_vel - kin.comJacobian(static_cast<Link>(link), s) * s.qd).norm(),
+      EXPECT_LE((kin.calcLinkMotions(s)[link].com_vel - kin.comJacobian(static_cast<Link>(link), s) * s.qd).norm(),
                 kIdentityRelTol * scale);
     }
   }
@@ -342,12 +342,12 @@ TEST_P(Kinematics, BodyMotionsWithSwingMatchCentralDifferencesOfPositions) {
     return SwingState{sw0.angle + sw0.rate * t + 0.5 * sw0.accel * t * t, sw0.rate + sw0.accel * t,
                       sw0.accel};
   };
-  const BodyMotions m = kin.bodyMotions(s0, sw0);
+  const BodyMotions m = kin.calcBodyMotions(s0, sw0);
   // Reach: the bucket tip's distance from the U origin.
   const Eigen::Vector2d tip = kin.bucketTip(s0);
   const double reach = std::hypot(tip.x() + model_.swing.axis_x, tip.y() + model_.swing.bearing_height);
   for (int b = 0; b < kNumBodies; ++b) {
-    const auto pos = [&](double t) { return kin.bodyMotions(state_at(t), swing_at(t))[b].com; };
+    const auto pos = [&](double t) { return kin.calcBodyMotions(state_at(t), swing_at(t))[b].com; };
     const Eigen::Vector3d v_fd = CentralFirst(pos, 0.0, kFirstDerivativeStep);
     const Eigen::Vector3d a_fd = CentralSecond(pos, 0.0, kSecondDerivativeStep);
     // Scales: the machine's reach times the rates, and times rates squared plus accelerations
@@ -376,14 +376,14 @@ TEST_P(Kinematics, CentreOfMassAtTheReferencePoseIsTheHandSum) {
     mass += b->mass;
   }
   const MechanismState ref = AtJoints(kin, {0, 0, 0});
-  EXPECT_NEAR((kin.centreOfMass(ref, SwingState{}) - sum / mass).norm(), 0, kHandPositionTol);
+  EXPECT_NEAR((kin.calcCentreOfMass(ref, SwingState{}) - sum / mass).norm(), 0, kHandPositionTol);
   EXPECT_NEAR(mass, m.totalMass(), kIdentityRelTol * mass);
   // Swung a quarter turn counter-clockwise from above: S's x axis points along U's y.
   Eigen::Vector3d sum90 = m.undercarriage.inertial.mass * m.undercarriage.inertial.com;
   for (const Inertial* b : in_s) {
     sum90 += b->mass * (s_origin + Eigen::Vector3d(-b->com.y(), b->com.x(), b->com.z()));
   }
-  EXPECT_NEAR((kin.centreOfMass(ref, SwingState{M_PI / 2, 0, 0}) - sum90 / mass).norm(), 0,
+  EXPECT_NEAR((kin.calcCentreOfMass(ref, SwingState{M_PI / 2, 0, 0}) - sum90 / mass).norm(), 0,
               kHandPositionTol);
 }
 

@@ -85,7 +85,7 @@ void FuzzModel(const std::string& file, std::uint64_t seed_offset, int cases, in
       const ExcavatorKinematics kin(m);
       const auto ref = kin.completeLinkage(MechanismState{});
       ASSERT_TRUE(ref.ok()) << where << ": " << ref.reason;
-      const Eigen::Vector3d cog = kin.centreOfMass(ref.value, SwingState{});
+      const Eigen::Vector3d cog = kin.calcCentreOfMass(ref.value, SwingState{});
       ASSERT_TRUE(cog.allFinite()) << where << ": centre of mass " << cog.transpose();
       ++(*tally)[static_cast<int>(kind)].loaded;
     } catch (const InputError& e) {

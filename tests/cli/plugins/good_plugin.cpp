@@ -19,7 +19,7 @@ class PluginCog final : public tiplab::EstimatorBase {
     const auto joints = kin_.jointsFromCylinders(c);
     if (!joints.ok()) return invalid(sample.time);
     mk_.setPosture(joints.value, sample.swing.angle);
-    const Eigen::Vector3d com = mk_.centreOfMass();
+    const Eigen::Vector3d com = mk_.calcCentreOfMass();
     return finish(sample.time, com.head<2>(),
                   total_mass_ * Eigen::Vector3d(0, 0, -tiplab::kStandardGravity), com.z());
   }
