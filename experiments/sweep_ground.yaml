@@ -1,5 +1,5 @@
 # Grounds by name under the scale machine: elastic mats from soft to hard, the rigid floor, and
-# two soils of the Bekker-Wong table (plastic; 64 sections of soil memory per track).
+# two soils of the Bekker-Wong table (plastic; soil memory as the exact envelope, the default).
 kind: experiment
 name: sweep_ground
 description: >
