@@ -36,9 +36,13 @@ std::string TableRow(const EstimatorMetrics& m) {
                      m.warnings.false_alarms);
 }
 
-// --case: an index, or "all" (every case of the run).
-std::vector<long> SelectCases(const std::string& dir, const std::string& sel) {
-  const std::size_t count = ReadExperimentJson(dir + "/experiment.json")["cases"].get<std::size_t>();
+// The number of cases of the run in `dir` (its experiment.json).
+std::size_t CaseCount(const std::string& dir) {
+  return ReadExperimentJson(dir + "/experiment.json")["cases"].get<std::size_t>();
+}
+
+// --case: an index, or "all" (every case of the run's `count`).
+std::vector<long> SelectCases(std::size_t count, const std::string& sel) {
   std::vector<long> out;
   if (sel == "all") {
     for (std::size_t i = 0; i < count; ++i) out.push_back(static_cast<long>(i));
@@ -106,7 +110,7 @@ Action AddSensorsCommand(CLI::App& app) {
     if (!cmd->parsed()) return -1;
     for (const std::string& p : o->plugins) (void)LoadPlugin(p);
     const bool all = o->case_sel == "all";
-    const std::vector<long> cases = SelectCases(o->dir, o->case_sel);
+    const std::vector<long> cases = SelectCases(CaseCount(o->dir), o->case_sel);
     (void)CasePath(o->out, 0, all, "--out");  // refused before any simulation
     for (const long index : cases) {
       const ReplayedCase r = ReplayCase(o->dir, index);
@@ -157,11 +161,10 @@ Action AddScoreCommand(CLI::App& app) {
     if (o->label.empty()) throw InputError(SourceLocation{}, "--label", "must not be empty");
     for (const std::string& p : o->plugins) (void)LoadPlugin(p);
     const bool all = o->case_sel == "all";
-    const std::vector<long> cases = SelectCases(o->dir, o->case_sel);
+    const std::size_t case_count = CaseCount(o->dir);
+    const std::vector<long> cases = SelectCases(case_count, o->case_sel);
     (void)CasePath(o->csv, 0, all, "estimate");
     if (!o->out.empty()) (void)CasePath(o->out, 0, all, "--out");
-    const std::size_t case_count =
-        ReadExperimentJson(o->dir + "/experiment.json")["cases"].get<std::size_t>();
     for (const long index : cases) {
       const ReplayedCase r = ReplayCase(o->dir, index);
       const PreparedCase& c = r.prepared;
