@@ -79,6 +79,12 @@ bool ClaimFolder(const std::string& dir, const std::string& marker, const std::s
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string n = entry.path().filename().string();
     if (n.size() > 4 && n[0] == '.' && n.compare(n.size() - 4, 4, ".tmp") == 0) continue;
+    // A process sharing the folder makes its marker before any other file: if the marker is
+    // there now, what we saw is that process's, not a stranger's.
+    if (fs::exists(path, ec)) {
+      check_marker();
+      return false;
+    }
     throw InputError(SourceLocation{dir, 0, 0}, "--out",
                      "holds files that tiplab " + command + " did not make (such as '" + n +
                          "', and no " + marker + "); choose another --out or an empty folder");
