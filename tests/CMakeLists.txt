@@ -48,6 +48,9 @@ tiplab_add_test(dynamics_tests full
 # External loads in the ground truth against statics (docs/loads.md); about 13 s.
 tiplab_add_test(loads_truth_tests full
   dynamics/loads_truth_test.cpp)
+# The RK-Merson output path against Simbody's own interpolation.
+tiplab_add_test(report_path_tests quick
+  dynamics/report_path_test.cpp)
 # The closed-form bucket linkage against the constraint version (about 1 s).
 tiplab_add_test(linkage_form_tests quick
   dynamics/closed_form_linkage_test.cpp)

@@ -414,6 +414,12 @@ void ExcavatorSystem::lockUndercarriage() {
   system_.realize(initial_, SimTK::Stage::Acceleration);
 }
 
+void ExcavatorSystem::copyDiscreteState(const State& from, State& to) const {
+  if (const TrackContact::Envelopes* env = contact_force_->envelopes(from)) {
+    *contact_force_->updEnvelopes(to) = *env;
+  }
+}
+
 UndercarriageMotion ExcavatorSystem::calcUndercarriageMotion(const State& s) const {
   const Transform& X_GU = bodies_[0].getBodyTransform(s);
   const SimTK::SpatialVec& V_GU = bodies_[0].getBodyVelocity(s);

@@ -46,6 +46,10 @@ class ExcavatorSystem {
   // `rigid` ground's convergence test, docs/ground-truth.md). The contact still acts on U but
   // cannot move it.
   void lockUndercarriage();
+  // Copies the discrete state that changes during a run (the envelope soil memory, when the
+  // contact has one) from one State of this system into another: what a State interpolated
+  // from y alone lacks.
+  void copyDiscreteState(const SimTK::State& from, SimTK::State& to) const;
 
   // Bodies in BodyIndex order (undercarriage, upper, boom, arm, bucket, rocker, link).
   const SimTK::MobilizedBody& body(BodyIndex i) const { return bodies_[static_cast<int>(i)]; }

@@ -23,9 +23,22 @@ class Stepper {
 };
 
 // Simbody's RK-Merson or CPodes; outputs from its interpolation, projected (Simbody option).
+//
+// RK-Merson's outputs are interpolated here rather than by Simbody: Simbody's
+// createInterpolatedState copies the whole advanced State, cache included, into its
+// interpolated State for every report (about 0.63 MIr of a 1 kHz record's 1.5 MIr). This
+// stepper asks Simbody for every internal step instead (setReturnEveryInternalStep: the step
+// sequence is the same, as steps never stop at reports when interpolation is allowed), keeps
+// the last two step ends' (t, y, y') and fills one persistent State with the same cubic Hermite
+// interpolant and the same projection Simbody 3.7 applies (AbstractIntegratorRep::
+// createInterpolatedState: interpolateOrder3, then realizeAndProjectKinematicsWithThrow with
+// LocalOnly at the integrator's constraint tolerance), with the same operations in the same
+// order, and the advanced State's discrete variables (the envelope soil memory), so every
+// record is bit-identical (docs/performance.md; the committed results are the check).
+// CPodes keeps Simbody's own interpolation (its interpolant is CPodes' polynomial).
 class SimbodyStepper final : public Stepper {
  public:
-  explicit SimbodyStepper(const ExcavatorSystem& sys) : sys_(sys) {
+  SimbodyStepper(const ExcavatorSystem& sys, bool simbody_interpolation) : sys_(sys) {
     const IntegratorSettings& is = sys.scenario().integrator;
     if (is.method == IntegratorMethod::kCPodes) {
       auto c = std::make_unique<SimTK::CPodesIntegrator>(sys.system(), SimTK::CPodes::BDF,
@@ -35,8 +48,14 @@ class SimbodyStepper final : public Stepper {
       integ_->setInternalStepLimit(1000000);
     } else {
       integ_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sys.system());
+      own_interpolation_ = !simbody_interpolation;
     }
-    if (is.max_steps > 0) integ_->setInternalStepLimit(static_cast<int>(is.max_steps));
+    // Simbody's limit counts the steps of one stepTo call: with every step returned, the limit
+    // is counted here, per output interval, as Simbody would.
+    if (is.max_steps > 0) {
+      max_steps_ = is.max_steps;
+      if (!own_interpolation_) integ_->setInternalStepLimit(static_cast<int>(is.max_steps));
+    }
     integ_->setAccuracy(is.accuracy);
     integ_->setConstraintTolerance(is.constraint_tolerance);
     // The envelope soil memory is raised at accepted step ends: its step cap, if smaller.
@@ -49,41 +68,135 @@ class SimbodyStepper final : public Stepper {
     if (is.min_step > 0) integ_->setMinimumStepSize(is.min_step);
     integ_->setAllowInterpolation(true);
     integ_->setProjectInterpolatedStates(true);
+    if (own_interpolation_) integ_->setReturnEveryInternalStep(true);
     integ_->initialize(sys.initialState());
+    if (own_interpolation_) interp_ = integ_->getState();  // topology, instance, discrete vars
   }
 
+  const SimTK::State& AdvanceTo(double t) override {
+    return own_interpolation_ ? AdvanceInterpolating(t) : AdvanceBySimbody(t);
+  }
+
+  // The time of the state last returned (Simbody's getTime is that of its interpolated state);
+  // while advancing, or after a failure inside it, the integrator's own.
+  double time() const override { return returned_ ? t_returned_ : integ_->getTime(); }
+
+  void FillStats(SimulationStats& s) const override {
+    s.steps_taken = integ_->getNumStepsTaken();
+    s.steps_attempted = integ_->getNumStepsAttempted();
+    s.error_test_failures = integ_->getNumErrorTestFailures();
+    // Simbody counts the projections of its interpolated states; ours are added.
+    s.projections = integ_->getNumProjections() + interp_projections_;
+    s.realizations = integ_->getNumRealizations();
+  }
+
+ private:
   // stepTo returns early at the start of a continuous interval (right after initialize) and
   // when the internal step limit is reached: step until t is reached.
-  const SimTK::State& AdvanceTo(double t) override {
+  const SimTK::State& AdvanceBySimbody(double t) {
     while (integ_->getTime() < t) {
       const auto status = integ_->stepTo(t);
-      if (integ_->isSimulationOver()) {
-        throw std::runtime_error("the integrator stopped: " +
-                                 SimTK::Integrator::getTerminationReasonString(
-                                     integ_->getTerminationReason()));
-      }
-      if (status == SimTK::Integrator::ReachedStepLimit) {
-        throw std::runtime_error("internal step limit (max_steps) reached before the output time");
-      }
+      CheckRunning();
+      if (status == SimTK::Integrator::ReachedStepLimit) ThrowStepLimit();
     }
     const SimTK::State& s = integ_->getState();
     sys_.system().realize(s, SimTK::Stage::Acceleration);
     return s;
   }
 
-  double time() const override { return integ_->getTime(); }
-
-  void FillStats(SimulationStats& s) const override {
-    s.steps_taken = integ_->getNumStepsTaken();
-    s.steps_attempted = integ_->getNumStepsAttempted();
-    s.error_test_failures = integ_->getNumErrorTestFailures();
-    s.projections = integ_->getNumProjections();
-    s.realizations = integ_->getNumRealizations();
+  const SimTK::State& AdvanceInterpolating(double t) {
+    const SimTK::System& system = sys_.system();
+    if (have_interp_ && interp_.getTime() == t) return interp_;  // asked again (t = 0)
+    returned_ = false;
+    long steps = 0;
+    while (integ_->getTime() < t) {
+      // The step's start is the advanced state as returned (realized to Acceleration).
+      const SimTK::State& a = integ_->getState();
+      system.realize(a, SimTK::Stage::Acceleration);
+      t_prev_ = a.getTime();
+      y_prev_ = a.getY();
+      ydot_prev_ = a.getYDot();
+      // No report time inside the step: every internal step returns (TimeHasAdvanced); the
+      // first call after initialize returns at once (StartOfContinuousInterval, no step).
+      const auto status = integ_->stepTo(SimTK::Infinity);
+      CheckRunning();
+      if (status == SimTK::Integrator::TimeHasAdvanced) ++steps;
+      if (max_steps_ > 0 && steps >= max_steps_ && integ_->getTime() < t) ThrowStepLimit();
+    }
+    const SimTK::State& a = integ_->getState();
+    system.realize(a, SimTK::Stage::Acceleration);
+    returned_ = true;
+    t_returned_ = t;
+    if (a.getTime() == t) {  // Simbody reports the advanced state itself
+      have_interp_ = false;
+      return a;
+    }
+    Interpolate(t, a);
+    have_interp_ = true;
+    system.realize(interp_, SimTK::Stage::Acceleration);
+    return interp_;
   }
 
- private:
+  // Cubic Hermite between (t0, y0, y0') and (t1, y1, y1'), then prescribed motion and a local
+  // projection of q and u: the operations and their order of Simbody 3.7's interpolateOrder3
+  // (coefficients computed as below; yt = ((cy0 y0 + cy1 y1) + cf0 f0) + cf1 f1 per element)
+  // and realizeAndProjectKinematicsWithThrow.
+  void Interpolate(double t, const SimTK::State& a) {
+    const double t0 = t_prev_, t1 = a.getTime();
+    const double h = t1 - t0, d = (t - t0) / h, d1 = d - 1, hdd1 = h * d * d1;
+    const double dd32 = d * d * (3 - 2 * d);
+    const double cy1 = dd32, cy0 = 1 - dd32, cf1 = hdd1 * d, cf0 = cf1 - hdd1;
+    const SimTK::Vector& y1 = a.getY();
+    const SimTK::Vector& f1 = a.getYDot();
+    const int n = y1.size();
+    y_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      y_[i] = cy0 * y_prev_[i] + cy1 * y1[i] + cf0 * ydot_prev_[i] + cf1 * f1[i];
+    }
+    sys_.copyDiscreteState(a, interp_);  // Simbody's copy of the advanced State carries them
+    interp_.updY() = y_;
+    interp_.updTime() = t;
+
+    const SimTK::System& system = sys_.system();
+    SimTK::ProjectOptions options;
+    options.setRequiredAccuracy(integ_->getConstraintToleranceInUse());
+    options.setOption(SimTK::ProjectOptions::LocalOnly);
+    system.realize(interp_, SimTK::Stage::Time);
+    system.prescribeQ(interp_);
+    system.realize(interp_, SimTK::Stage::Position);
+    SimTK::Vector no_error_estimate;
+    SimTK::ProjectResults results;
+    system.projectQ(interp_, no_error_estimate, options, results);
+    if (results.getAnyChangeMade()) ++interp_projections_;
+    system.prescribeU(interp_);
+    system.realize(interp_, SimTK::Stage::Velocity);
+    results.clear();
+    system.projectU(interp_, no_error_estimate, options, results);
+    if (results.getAnyChangeMade()) ++interp_projections_;
+  }
+
+  void CheckRunning() const {
+    if (integ_->isSimulationOver()) {
+      throw std::runtime_error("the integrator stopped: " +
+                               SimTK::Integrator::getTerminationReasonString(
+                                   integ_->getTerminationReason()));
+    }
+  }
+  [[noreturn]] static void ThrowStepLimit() {
+    throw std::runtime_error("internal step limit (max_steps) reached before the output time");
+  }
+
   const ExcavatorSystem& sys_;
   std::unique_ptr<SimTK::Integrator> integ_;
+  bool own_interpolation_ = false;  // RK-Merson: outputs interpolated by this class
+  long max_steps_ = 0;              // steps per output interval (0: no limit)
+  SimTK::State interp_;             // the persistent output State
+  bool have_interp_ = false;        // interp_ holds the last output
+  bool returned_ = false;           // the last AdvanceInterpolating returned (at t_returned_)
+  double t_returned_ = 0;
+  double t_prev_ = 0;
+  SimTK::Vector y_prev_, ydot_prev_, y_;
+  int interp_projections_ = 0;
 };
 
 // The isolated CVODE; each output is CVODE's interpolant, projected by the adapter.
@@ -124,7 +237,7 @@ class CvodeStepper final : public Stepper {
   SimbodyCvode cvode_;
 };
 
-std::unique_ptr<Stepper> MakeStepper(const ExcavatorSystem& sys) {
+std::unique_ptr<Stepper> MakeStepper(const ExcavatorSystem& sys, bool simbody_interpolation) {
   if (sys.scenario().integrator.method == IntegratorMethod::kCvode) {
     // The isolated CVODE steps internally without the accepted-step hook that updates the
     // envelope soil memory (an auto-update discrete variable): it would never be raised.
@@ -135,7 +248,7 @@ std::unique_ptr<Stepper> MakeStepper(const ExcavatorSystem& sys) {
     }
     return std::make_unique<CvodeStepper>(sys);
   }
-  return std::make_unique<SimbodyStepper>(sys);
+  return std::make_unique<SimbodyStepper>(sys, simbody_interpolation);
 }
 
 }  // namespace
@@ -151,7 +264,7 @@ SimulationResult Simulate(const ExcavatorSystem& sys,
   double t_now = 0.0 - sc.settle_time;  // (not -0.0 in messages)
   double last_t = 0.0;                  // time of the last record [s]
   try {
-    stepper = MakeStepper(sys);
+    stepper = MakeStepper(sys, control.simbody_interpolation);
     // Settling: the commands hold still before t = 0; nothing is recorded.
     if (sc.settle_time > 0) {
       stepper->AdvanceTo(0.0);

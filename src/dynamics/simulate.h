@@ -43,6 +43,9 @@ struct SimulationResult {
 struct SimulateControl {
   bool keep_records = true;
   const std::atomic<int>* stop = nullptr;
+  // RK-Merson's outputs from Simbody's own interpolation (a copy of the whole advanced State per
+  // output) instead of the stepper's equivalent one: the reference the tests hold it to.
+  bool simbody_interpolation = false;
 };
 
 // `on_record` (optional) sees every record as it is made (for streaming output); an exception
