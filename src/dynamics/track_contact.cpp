@@ -3,12 +3,40 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
+#include <stdexcept>
 
 namespace tiplab {
 namespace {
 
 using Point = Eigen::Vector2d;
-using Polygon = std::vector<Point>;
+
+// A convex polygon in U's track plane, on the stack: the patch integral runs in every force
+// evaluation, and a heap vector per clip was a quarter of a soil run (callgrind,
+// docs/performance.md). A rectangle clipped by a half-plane gains at most one vertex, and the
+// integral clips one at most four times (8 vertices); the capacity leaves room for rounding
+// on nearly degenerate polygons, and running out is an error, never a truncation.
+class Polygon {
+ public:
+  Polygon() = default;
+  Polygon(std::initializer_list<Point> points) {
+    for (const Point& p : points) push_back(p);
+  }
+  void push_back(const Point& p) {
+    if (n_ == kCapacity) throw std::logic_error("track contact: a clipped polygon exceeds 16 vertices");
+    v_[n_++] = p;
+  }
+  std::size_t size() const { return n_; }
+  const Point& operator[](std::size_t i) const { return v_[i]; }
+  const Point* begin() const { return v_.data(); }
+  const Point* end() const { return v_.data() + n_; }
+
+ static constexpr std::size_t kCapacity = 16;
+
+ private:
+  std::array<Point, kCapacity> v_;
+  std::size_t n_ = 0;
+};
 
 // Gauss-Legendre rules on [0, 1]: m = 3 (exact to degree 5) and m = 5 (degree 9).
 struct Rule {
