@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 
 #include "dynamics/simulate.h"
 #include "dynamics_test_util.h"
@@ -39,6 +40,16 @@ void ExpectSameRecord(const TruthRecord& a, const TruthRecord& b) {
   check("constraint_error", a.constraint_error, b.constraint_error);
 }
 
+// The same run through Simbody's interpolation (first) and the stepper's own (second).
+std::pair<SimulationResult, SimulationResult> BothPaths(const ExcavatorModel& m,
+                                                        const std::string& scenario) {
+  const ExcavatorSystem sys(m, ParseScenario(scenario, m));
+  SimulateControl simbody;
+  simbody.simbody_interpolation = true;
+  SimulationResult ref = Simulate(sys, {}, simbody);
+  return {std::move(ref), Simulate(sys)};
+}
+
 // The paper's Table 4 inputs on plastic soil (envelope memory raised at every step), hydraulic
 // drive with its pressure states, 1 kHz records. After a short settling the machine is still
 // sinking in and pitching forward (0.5 deg at t = 0, 3 deg near 0.09 s): a stop tilt of 3 deg
@@ -54,12 +65,7 @@ TEST(ReportPath, RecordsAndTipTimeEqualSimbodysInterpolation) {
   const std::string text = ScenarioText("hydraulic", "[0.020, 0.025, 0.020]", 0.25, 0.05, 1000,
                                         1e-6, commands) +
                            "stop_tilt_deg: 3\n";
-  const Scenario sc = ParseScenario(text, soil);
-  const ExcavatorSystem sys(soil, sc);
-  SimulateControl simbody;
-  simbody.simbody_interpolation = true;
-  const SimulationResult ref = Simulate(sys, {}, simbody);
-  const SimulationResult own = Simulate(sys);
+  const auto [ref, own] = BothPaths(soil, text);
   ASSERT_TRUE(ref.ok) << ref.failure;
   ASSERT_TRUE(own.ok) << own.failure;
   ASSERT_GT(ref.tipover_time, 0.0) << "the stop tilt must end the run";
@@ -84,12 +90,7 @@ TEST(ReportPath, AStepLimitFailsAtTheSameTime) {
     const auto at = text.find('}', text.find("integrator: {"));
     ASSERT_NE(at, std::string::npos) << text;
     text.insert(at, ", max_steps: " + std::to_string(max_steps));
-    const Scenario sc = ParseScenario(text, floor);
-    const ExcavatorSystem sys(floor, sc);
-    SimulateControl simbody;
-    simbody.simbody_interpolation = true;
-    const SimulationResult ref = Simulate(sys, {}, simbody);
-    const SimulationResult own = Simulate(sys);
+    const auto [ref, own] = BothPaths(floor, text);
     EXPECT_EQ(own.ok, max_steps == 200) << max_steps << ": " << own.failure;
     EXPECT_EQ(own.record_count, std::size_t{max_steps == 3 ? 0u : max_steps == 40 ? 1u : 4u}) << max_steps;
     EXPECT_EQ(own.ok, ref.ok) << max_steps;
