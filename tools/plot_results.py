@@ -49,10 +49,18 @@ def num(s):
 
 
 def short_condition(label):
-    """'ground=rigid, frequency=1 Hz' -> 'rigid / 1 Hz' (tick labels that fit)."""
+    """Tick labels that fit: a named condition keeps its value ('ground=rigid, frequency=1 Hz'
+    -> 'rigid / 1 Hz'); a swept path keeps its last two names, since a bare number says nothing
+    and one name can be ambiguous ('scenario.payload.mass=0.0,
+    estimator_model.bodies.bucket.mass=1.19' -> 'payload.mass=0.0 / bucket.mass=1.19')."""
     if label in ("", "base", "default"):
         return "default"
-    return " / ".join(p.split("=", 1)[-1] for p in label.split(" | ")[0].split(", "))
+    parts = []
+    for p in label.split(" | ")[0].split(", "):
+        key, _, value = p.partition("=")
+        name = ".".join(key.split(".")[-2:])
+        parts.append(f"{name}={value}" if value and "." in key else p.split("=", 1)[-1])
+    return " / ".join(parts)
 
 
 def panel_grid(n, width=5.0, height=3.6, max_cols=2):
