@@ -44,7 +44,7 @@ Inputs LocateInputs(const std::string& dir, int case_id) {
     in.title = fs::path(dir).filename().string();
     return in;
   }
-  const std::string name = fmt::format("case_{:06d}", case_id);
+  const std::string name = CaseName(static_cast<std::size_t>(case_id));
   const std::string case_file = dir + "/cases/" + name + ".json";
   if (!fs::exists(case_file)) {
     throw InputError(fmt::format("--case {}: {} does not exist", case_id, case_file));

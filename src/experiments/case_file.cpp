@@ -49,6 +49,8 @@ Json ReadExperimentJson(const std::string& path) {
   return j;
 }
 
+std::string CaseName(std::size_t index) { return fmt::format("case_{:06d}", index); }
+
 CaseResult ReadCaseFile(const std::string& path, std::size_t expected_cases) {
   CaseResult c = CaseResultFromJson(ReadJsonFile(path), path);
   if (c.index >= expected_cases) {
@@ -57,7 +59,7 @@ CaseResult ReadCaseFile(const std::string& path, std::size_t expected_cases) {
                                  "another run?)",
                                  c.index, expected_cases == 0 ? 0 : expected_cases - 1));
   }
-  const std::string name = fmt::format("case_{:06d}.json", c.index);
+  const std::string name = CaseName(c.index) + ".json";
   const auto slash = path.rfind('/');
   if (path.substr(slash == std::string::npos ? 0 : slash + 1) != name) {
     throw InputError(SourceLocation{path, 0, 0}, "index",

@@ -15,6 +15,9 @@ namespace tiplab {
 // experiment.json: name, hash, cases (and optionally paper_claims, comparison_claims).
 nlohmann::ordered_json ReadExperimentJson(const std::string& path);
 
+// The stem of case `index`'s files in a results folder: case_000042 (cases/*.json, series/*.csv).
+std::string CaseName(std::size_t index);
+
 // One case file. `expected_cases` bounds its index; the file name must be the index's
 // (case_000042.json holds index 42).
 CaseResult ReadCaseFile(const std::string& path, std::size_t expected_cases);

@@ -19,7 +19,7 @@ void AddExternalScore(const std::string& dir, std::size_t index, std::size_t cas
                      fmt::format("'{}' is an estimator of the run; give yours another name",
                                  m.label));
   }
-  const std::string path = fmt::format("{}/cases/case_{:06d}.json", dir, index);
+  const std::string path = dir + "/cases/" + CaseName(index) + ".json";
   if (!std::filesystem::exists(path)) {
     throw InputError(fmt::format("--add: {} does not exist (case {} has not run in this folder)",
                                  path, index));

@@ -22,6 +22,7 @@
 #include "dynamics/simulate.h"
 #include "estimation/estimator_factory.h"
 #include "estimation/stability_measures.h"
+#include "experiments/case_file.h"
 #include "experiments/case_inputs.h"
 #include "experiments/case_result.h"
 #include "experiments/metrics.h"
@@ -114,8 +115,6 @@ class InputsCache {
   std::mutex mutex_;
   std::map<std::pair<int, int>, std::shared_ptr<const CaseInputs>> entries_;
 };
-
-std::string CaseName(std::size_t index) { return fmt::format("case_{:06d}", index); }
 
 // Returns whether the case's simulation succeeded.
 bool RunCase(const ExperimentSpec& e, std::size_t index, const std::string& out_dir,
