@@ -26,7 +26,7 @@ class Stepper {
 //
 // RK-Merson's outputs are interpolated here rather than by Simbody: Simbody's
 // createInterpolatedState copies the whole advanced State, cache included, into its
-// interpolated State for every report (about 0.63 MIr of a 1 kHz record's 1.5 MIr). This
+// interpolated State for every report (about 0.65 MIr per 1 kHz record, docs/performance.md). This
 // stepper asks Simbody for every internal step instead (setReturnEveryInternalStep: the step
 // sequence is the same, as steps never stop at reports when interpolation is allowed), keeps
 // the last two step ends' (t, y, y') and fills one persistent State with the same cubic Hermite
@@ -79,7 +79,7 @@ class SimbodyStepper final : public Stepper {
 
   // The time of the state last returned (Simbody's getTime is that of its interpolated state);
   // while advancing, or after a failure inside it, the integrator's own.
-  double time() const override { return returned_ ? t_returned_ : integ_->getTime(); }
+  double time() const override { return last_ ? last_->getTime() : integ_->getTime(); }
 
   void FillStats(SimulationStats& s) const override {
     s.steps_taken = integ_->getNumStepsTaken();
@@ -106,8 +106,8 @@ class SimbodyStepper final : public Stepper {
 
   const SimTK::State& AdvanceInterpolating(double t) {
     const SimTK::System& system = sys_.system();
-    if (have_interp_ && interp_.getTime() == t) return interp_;  // asked again (t = 0)
-    returned_ = false;
+    if (last_ && last_->getTime() == t) return *last_;  // asked again (t = 0)
+    last_ = nullptr;
     long steps = 0;
     while (integ_->getTime() < t) {
       // The step's start is the advanced state as returned (realized to Acceleration).
@@ -125,15 +125,13 @@ class SimbodyStepper final : public Stepper {
     }
     const SimTK::State& a = integ_->getState();
     system.realize(a, SimTK::Stage::Acceleration);
-    returned_ = true;
-    t_returned_ = t;
     if (a.getTime() == t) {  // Simbody reports the advanced state itself
-      have_interp_ = false;
+      last_ = &a;
       return a;
     }
     Interpolate(t, a);
-    have_interp_ = true;
     system.realize(interp_, SimTK::Stage::Acceleration);
+    last_ = &interp_;
     return interp_;
   }
 
@@ -191,9 +189,8 @@ class SimbodyStepper final : public Stepper {
   bool own_interpolation_ = false;  // RK-Merson: outputs interpolated by this class
   long max_steps_ = 0;              // steps per output interval (0: no limit)
   SimTK::State interp_;             // the persistent output State
-  bool have_interp_ = false;        // interp_ holds the last output
-  bool returned_ = false;           // the last AdvanceInterpolating returned (at t_returned_)
-  double t_returned_ = 0;
+  // The State last returned (interp_ or the integrator's own); nullptr while advancing.
+  const SimTK::State* last_ = nullptr;
   double t_prev_ = 0;
   SimTK::Vector y_prev_, ydot_prev_, y_;
   int interp_projections_ = 0;
