@@ -5,6 +5,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <stdexcept>
+#include <string>
 
 namespace tiplab {
 namespace {
@@ -23,7 +24,7 @@ class Polygon {
     for (const Point& p : points) push_back(p);
   }
   void push_back(const Point& p) {
-    if (n_ == kCapacity) throw std::logic_error("track contact: a clipped polygon exceeds 16 vertices");
+    if (n_ == kCapacity) ThrowFull();
     v_[n_++] = p;
   }
   std::size_t size() const { return n_; }
@@ -31,9 +32,13 @@ class Polygon {
   const Point* begin() const { return v_.data(); }
   const Point* end() const { return v_.data() + n_; }
 
- static constexpr std::size_t kCapacity = 16;
-
  private:
+  static constexpr std::size_t kCapacity = 16;
+  // Out of line: the hot push_back stays small.
+  [[noreturn]] static void ThrowFull() {
+    throw std::logic_error("track contact: a clipped polygon exceeds " +
+                           std::to_string(kCapacity) + " vertices");
+  }
   std::array<Point, kCapacity> v_;
   std::size_t n_ = 0;
 };
