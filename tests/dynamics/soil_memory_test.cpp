@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dynamics/track_contact.h"
+#include "plastic_plate.h"
 
 namespace tiplab {
 namespace {
@@ -132,16 +133,8 @@ UndercarriageMotion Level(double d) {
 // leaves the rut (p = 0) once the elastic line reaches zero. The virgin branch uses the present
 // sinkage, so every pressure is exact to rounding, whatever the step.
 TEST(SoilMemory, PlasticSoilReloadsOnTheElasticLine) {
-  GroundParams g;
-  g.type = GroundType::kBekker;
-  g.stiffness = 1.5e6;
-  g.exponent = 1.1;
-  g.plastic = true;
-  g.unloading_stiffness = 4e8;
-  ContactSwitches sw;
-  sw.damping = false;
-  sw.friction = false;
-  const TrackContact c(ScaleTracks(4), g, sw);
+  const GroundParams g = testing::PlasticPlateSoil();
+  const TrackContact c(ScaleTracks(4), g, testing::PressureOnly());
   ASSERT_TRUE(c.envelopeMemory());
   ASSERT_EQ(c.stateCount(), 0);
   const double area = 2 * 0.2 * 0.04, d0 = 1e-3, d1 = 4e-3;

@@ -11,6 +11,7 @@
 
 #include "dynamics/contact_law.h"
 #include "dynamics/track_friction.h"
+#include "plastic_plate.h"
 
 namespace tiplab {
 namespace {
@@ -218,18 +219,10 @@ TEST(TrackContact, BekkerPlateOnEverySoil) {
 // earlier sinkage d1, then the virgin Bekker curve again; unloading leaves the rut (p = 0)
 // once the elastic line reaches zero.
 TEST(TrackContact, PlasticSoilReloadsOnTheElasticLine) {
-  GroundParams g;
-  g.type = GroundType::kBekker;
-  g.stiffness = 1.5e6;
-  g.exponent = 1.1;
-  g.plastic = true;
-  g.unloading_stiffness = 4e8;
+  GroundParams g = testing::PlasticPlateSoil();
   g.friction.coefficient = 0.5;
   g.friction.stiction_length = 0.02;
-  ContactSwitches sw;
-  sw.damping = false;
-  sw.friction = false;
-  const TrackContact c(NodeMemoryTracks("patch", 20, 2, 4), g, sw);
+  const TrackContact c(NodeMemoryTracks("patch", 20, 2, 4), g, testing::PressureOnly());
   ASSERT_EQ(c.stateCount(), 10);
   const double area = 2 * 0.2 * 0.04, d0 = 1e-3, d1 = 4e-3;
   // Sinkage path: d0 -> d1 (load), -> d1 - 5e-5 (unload), -> 1.5 d1 (reload past d1); each
